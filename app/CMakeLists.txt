@@ -1,0 +1,13 @@
+add_executable(pivot
+  main.cpp
+  SceneLoading.cpp
+  SceneSummary.cpp
+  commands/CheckCommand.cpp
+  commands/DemoCommand.cpp
+  commands/SteerCommand.cpp
+  commands/ValidateCommand.cpp
+)
+target_include_directories(pivot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pivot PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                         PIVOT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pivot PRIVATE pivot_planner CLI11::CLI11 Threads::Threads)

@@ -1,0 +1,51 @@
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "Command.h"
+#include "steering/ReedsShepp.h"
+
+namespace pivot::app {
+
+void addSteerCommand(CLI::App& app, CommandRun& run) {
+  auto radius = std::make_shared<double>(0.5);
+  CLI::App* sub = app.add_subcommand("steer",
+                                     "Reeds-Shepp shortest paths: reads lines 'x0 y0 yaw0 x1 y1 "
+                                     "yaw1' on standard input and prints "
+                                     "'length word' for each");
+  sub->add_option("--radius", *radius, "turning radius, meters")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->callback([&run, radius] {
+    run = [radius] {
+      const ReedsSheppSteering steering(*radius);
+      std::string line;
+      long number = 0;
+      while (std::getline(std::cin, line)) {
+        ++number;
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        std::istringstream in(line);
+        double v[6];
+        int n = 0;
+        while (n < 6 && in >> v[n]) ++n;
+        std::string rest;
+        if (n != 6 || (in >> rest) || !std::isfinite(v[0] + v[1] + v[2] + v[3] + v[4] + v[5])) {
+          std::cerr << "stdin:" << number
+                    << ": expected six finite numbers 'x0 y0 yaw0 x1 y1 yaw1', got '" << line
+                    << "'\n";
+          return static_cast<int>(kBadInput);
+        }
+        const ReedsSheppWord w = steering.word({v[0], v[1], v[2]}, {v[3], v[4], v[5]});
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.12g", w.length);
+        std::cout << buf << " " << (w.count == 0 ? "-" : w.text()) << "\n";
+      }
+      return static_cast<int>(kOk);
+    };
+  });
+}
+
+}  // namespace pivot::app

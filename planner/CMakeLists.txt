@@ -1,0 +1,21 @@
+# The planning library: no OpenGL, no window, no printing, no global state.
+add_library(pivot_planner
+  geometry/PlanarPath.cpp
+  scene/JsonReader.cpp
+  scene/Scene.cpp
+  scene/SceneJson.cpp
+  steering/ReedsShepp.cpp
+  steering/Dubins.cpp
+  steering/WalkingSteering.cpp
+  collision/Assembly.cpp
+  collision/MeshLoader.cpp
+  collision/CollisionWorld.cpp
+  collision/MotionValidator.cpp
+  collision/SceneCheck.cpp
+  plan/PlanJson.cpp
+  plan/PlanValidator.cpp
+)
+target_include_directories(pivot_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pivot_planner
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE fcl assimp::assimp)

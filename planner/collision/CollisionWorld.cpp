@@ -1,0 +1,194 @@
+#include "collision/CollisionWorld.h"
+
+#include <fcl/fcl.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "collision/MeshLoader.h"
+#include "scene/JsonReader.h"
+
+namespace pivot {
+
+namespace {
+
+fcl::Transform3d prismTransform(const Pose2& pose, double height) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() << pose.x, pose.y, height / 2.0;
+  return t;
+}
+
+struct StaticObject {
+  std::string name;
+  std::unique_ptr<fcl::CollisionObjectd> object;
+};
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  std::vector<StaticObject> obstacles;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+
+  // Box shapes of moving parts, kept so queries do not allocate.
+  struct CachedBox {
+    double sx, sy, h;
+    std::shared_ptr<fcl::Boxd> shape;
+  };
+  mutable std::vector<CachedBox> boxes;
+
+  std::shared_ptr<fcl::Boxd> box(double sx, double sy, double h) const {
+    for (const CachedBox& c : boxes)
+      if (c.sx == sx && c.sy == sy && c.h == h) return c.shape;
+    boxes.push_back({sx, sy, h, std::make_shared<fcl::Boxd>(sx, sy, h)});
+    return boxes.back().shape;
+  }
+
+  fcl::CollisionObjectd placed(const PrismPart& part, const Pose2& frame) const {
+    const Pose2 world = compose(frame, part.pose);
+    fcl::CollisionObjectd o(box(part.sx, part.sy, part.height), prismTransform(world, part.height));
+    o.computeAABB();
+    return o;
+  }
+};
+
+namespace {
+
+struct CollideData {
+  bool hit = false;
+};
+
+bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata) {
+  auto* data = static_cast<CollideData*>(cdata);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(a, b, request, result);
+  data->hit = result.isCollision();
+  return data->hit;  // stop at the first contact
+}
+
+struct DistanceData {
+  double best = std::numeric_limits<double>::infinity();
+};
+
+bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata,
+                      double& dist) {
+  auto* data = static_cast<DistanceData*>(cdata);
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::distance(a, b, request, result);
+  data->best = std::min(data->best, result.min_distance);
+  dist = data->best;
+  return data->best <= 0.0;  // in contact: nothing smaller matters
+}
+
+}  // namespace
+
+CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const Obstacle& obstacle = scene.obstacles[i];
+    std::unique_ptr<fcl::CollisionObjectd> object;
+    if (const auto* b = std::get_if<BoxObstacle>(&obstacle.shape)) {
+      object = std::make_unique<fcl::CollisionObjectd>(
+          std::make_shared<fcl::Boxd>(b->sx, b->sy, b->height),
+          prismTransform({b->cx, b->cy, b->yaw}, b->height));
+    } else {
+      const auto& m = std::get<MeshObstacle>(obstacle.shape);
+      TriangleMesh mesh;
+      try {
+        mesh = loadTriangleMesh(m.resolved);
+      } catch (const InputError& e) {
+        const std::string where =
+            scene.source.string() + ": obstacles[" + std::to_string(i) + "].mesh.file: ";
+        throw InputError(where + e.what());
+      }
+      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      std::vector<fcl::Vector3d> points;
+      points.reserve(mesh.vertices.size());
+      for (const auto& v : mesh.vertices)
+        points.emplace_back(v[0] * m.scale, v[1] * m.scale, v[2] * m.scale);
+      std::vector<fcl::Triangle> triangles;
+      triangles.reserve(mesh.triangles.size());
+      for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+      model->beginModel();
+      model->addSubModel(points, triangles);
+      model->endModel();
+      fcl::Transform3d t = prismTransform(m.pose, 0.0);
+      object = std::make_unique<fcl::CollisionObjectd>(model, t);
+    }
+    object->computeAABB();
+    impl_->obstacles.push_back({obstacle.name, std::move(object)});
+  }
+  // Walls just outside the bounds keep every body inside them.
+  const Bounds& b = scene.bounds;
+  const double t = 1.0, h = 10.0;
+  const double w = b.xmax - b.xmin, d = b.ymax - b.ymin;
+  const double cx = (b.xmin + b.xmax) / 2.0, cy = (b.ymin + b.ymax) / 2.0;
+  const std::array<std::array<double, 4>, 4> walls = {{
+      {cx, b.ymin - t / 2.0, w + 2 * t, t},
+      {cx, b.ymax + t / 2.0, w + 2 * t, t},
+      {b.xmin - t / 2.0, cy, t, d + 2 * t},
+      {b.xmax + t / 2.0, cy, t, d + 2 * t},
+  }};
+  for (const auto& wall : walls) {
+    auto object =
+        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(wall[2], wall[3], h),
+                                                prismTransform({wall[0], wall[1], 0.0}, h));
+    object->computeAABB();
+    impl_->obstacles.push_back({kBoundsName, std::move(object)});
+  }
+  for (StaticObject& o : impl_->obstacles) impl_->manager.registerObject(o.object.get());
+  impl_->manager.setup();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+bool CollisionWorld::collides(const Assembly& a, const Pose2& frame, const PrismPart* also) const {
+  ++counters_.collision;
+  std::optional<fcl::CollisionObjectd> other;
+  if (also) other.emplace(impl_->placed(*also, {}));
+  for (const PrismPart& part : a.parts) {
+    fcl::CollisionObjectd o = impl_->placed(part, frame);
+    CollideData data;
+    impl_->manager.collide(&o, &data, collideCallback);
+    if (data.hit) return true;
+    if (other && collideCallback(&o, &*other, &data)) return true;
+  }
+  return false;
+}
+
+double CollisionWorld::distance(const Assembly& a, const Pose2& frame,
+                                const PrismPart* also) const {
+  ++counters_.distance;
+  std::optional<fcl::CollisionObjectd> other;
+  if (also) other.emplace(impl_->placed(*also, {}));
+  DistanceData data;
+  for (const PrismPart& part : a.parts) {
+    fcl::CollisionObjectd o = impl_->placed(part, frame);
+    double dist = data.best;
+    impl_->manager.distance(&o, &data, distanceCallback);
+    if (other) distanceCallback(&o, &*other, &data, dist);
+    if (data.best <= 0.0) return 0.0;
+  }
+  return data.best;
+}
+
+std::vector<std::string> CollisionWorld::obstaclesHit(const Assembly& a, const Pose2& frame) const {
+  std::vector<std::string> names;
+  for (const StaticObject& s : impl_->obstacles) {
+    for (const PrismPart& part : a.parts) {
+      ++counters_.collision;
+      fcl::CollisionObjectd o = impl_->placed(part, frame);
+      CollideData data;
+      if (collideCallback(&o, s.object.get(), &data)) {
+        if (std::find(names.begin(), names.end(), s.name) == names.end()) names.push_back(s.name);
+        break;
+      }
+    }
+  }
+  return names;
+}
+
+}  // namespace pivot

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "collision/Assembly.h"
+#include "scene/Scene.h"
+
+namespace pivot {
+
+/// How many queries a world has answered; the planner's statistics report them.
+struct QueryCounters {
+  std::uint64_t collision = 0;
+  std::uint64_t distance = 0;
+};
+
+/// The static obstacles of a scene in FCL (boxes, meshes, and walls just outside the bounds)
+/// and queries of moving assemblies against them. One world per thread: queries update the
+/// counters and reuse scratch objects.
+class CollisionWorld {
+ public:
+  /// Name that queries report for the walls around the bounds.
+  static constexpr const char* kBoundsName = "bounds";
+
+  /// Builds the obstacles; throws InputError when a mesh cannot be read.
+  explicit CollisionWorld(const Scene& scene);
+  ~CollisionWorld();
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+
+  /// True when any part of `a` placed at `frame` touches an obstacle (or `also`, if given).
+  bool collides(const Assembly& a, const Pose2& frame, const PrismPart* also = nullptr) const;
+  /// Smallest distance from `a` at `frame` to the obstacles (and `also`); <= 0 when in contact.
+  double distance(const Assembly& a, const Pose2& frame, const PrismPart* also = nullptr) const;
+  /// Names of the obstacles `a` at `frame` touches, in scene order ("bounds" last).
+  std::vector<std::string> obstaclesHit(const Assembly& a, const Pose2& frame) const;
+
+  const QueryCounters& counters() const { return counters_; }
+  void resetCounters() { counters_ = {}; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  mutable QueryCounters counters_;
+};
+
+}  // namespace pivot

@@ -1,0 +1,78 @@
+#include "collision/SceneCheck.h"
+
+#include <cstdio>
+
+#include "scene/SceneJson.h"
+
+namespace pivot {
+
+namespace {
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+  return out;
+}
+
+std::string poseText(const Pose2& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%g, %g, %g]", p.x, p.y, p.yaw);
+  return buf;
+}
+
+void checkPlacement(const Scene& scene, const CollisionWorld& world, const char* key,
+                    const Pose2& pose, std::vector<SceneProblem>& out) {
+  const Bounds& b = scene.bounds;
+  if (!b.contains(pose.x, pose.y)) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, " is outside the bounds [%g, %g, %g, %g]", b.xmin, b.ymin,
+                  b.xmax, b.ymax);
+    out.push_back({true, key, poseText(pose) + buf});
+    return;
+  }
+  const std::vector<std::string> hit = world.obstaclesHit(objectAssembly(scene), pose);
+  if (!hit.empty()) {
+    out.push_back({true, key, "the box at " + poseText(pose) + " collides with " + joinNames(hit)});
+    return;
+  }
+  if (freeGrasps(scene, world, pose).empty()) {
+    std::string detail;
+    for (std::size_t g = 0; g < scene.grasps.size(); ++g) {
+      const auto robotHit =
+          world.obstaclesHit(holdingRobotAssembly(scene, static_cast<int>(g)), pose);
+      detail += (detail.empty() ? "" : "; ") + std::string("grasp ") + std::to_string(g) +
+                " hits " + joinNames(robotHit);
+    }
+    out.push_back({true, key, "no grasp whose robot is collision-free (" + detail + ")"});
+  }
+}
+
+}  // namespace
+
+std::string SceneProblem::format(const Scene& scene) const {
+  return scene.source.string() + ": " + path + ": " + (error ? "" : "warning: ") + message;
+}
+
+std::vector<int> freeGrasps(const Scene& scene, const CollisionWorld& world, const Pose2& object) {
+  std::vector<int> free;
+  for (std::size_t g = 0; g < scene.grasps.size(); ++g) {
+    if (!world.collides(holdingRobotAssembly(scene, static_cast<int>(g)), object))
+      free.push_back(static_cast<int>(g));
+  }
+  return free;
+}
+
+std::vector<SceneProblem> checkScene(const Scene& scene, const CollisionWorld& world) {
+  std::vector<SceneProblem> problems;
+  checkPlacement(scene, world, "start", scene.start, problems);
+  checkPlacement(scene, world, "goal", scene.goal, problems);
+  if (!resolveScenePath(scene, scene.robot.model)) {
+    problems.push_back({false, "robot.model",
+                        "file '" + scene.robot.model +
+                            "' not found; planning uses the footprint, drawing the robot and "
+                            "making its whole-body motion need the model"});
+  }
+  return problems;
+}
+
+}  // namespace pivot

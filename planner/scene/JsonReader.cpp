@@ -1,0 +1,202 @@
+#include "scene/JsonReader.h"
+
+#include <unistd.h>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace pivot {
+
+namespace {
+
+// nlohmann reports the byte where parsing stopped; people want line and column.
+std::string lineColumn(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  const std::size_t end = std::min(byte > 0 ? byte - 1 : 0, text.size());
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+// Drops nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
+std::string plainMessage(const std::string& what) {
+  std::string m = what;
+  if (auto p = m.find("] "); p != std::string::npos) m = m.substr(p + 2);
+  if (auto p = m.find(": "); p != std::string::npos && m.rfind("parse error", 0) == 0)
+    m = m.substr(p + 2);
+  return m;
+}
+
+const char* typeName(const Json& v) {
+  switch (v.type()) {
+    case Json::value_t::null:
+      return "null";
+    case Json::value_t::object:
+      return "an object";
+    case Json::value_t::array:
+      return "an array";
+    case Json::value_t::string:
+      return "a string";
+    case Json::value_t::boolean:
+      return "a boolean";
+    case Json::value_t::number_integer:
+    case Json::value_t::number_unsigned:
+    case Json::value_t::number_float:
+      return "a number";
+    default:
+      return "a value";
+  }
+}
+
+}  // namespace
+
+Json parseJsonText(const std::string& text, const std::string& file) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw InputError(file + ":" + lineColumn(text, e.byte) +
+                     ": malformed JSON: " + plainMessage(e.what()));
+  } catch (const Json::exception& e) {
+    throw InputError(file + ": malformed JSON: " + plainMessage(e.what()) +
+                     " (numbers must be finite)");
+  }
+}
+
+Json parseJsonFile(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file.string() + ": is a directory, expected a JSON file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(file.string() + ": cannot read file");
+  return parseJsonText(text.str(), file.string());
+}
+
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
+  const std::filesystem::path tmp =
+      file.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      throw InputError(file.string() + ": cannot write (cannot create " + tmp.string() + ")");
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw InputError(file.string() + ": cannot write (disk full?)");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(file.string() + ": cannot write: " + ec.message());
+  }
+}
+
+std::string describeJson(const Json& value) {
+  std::string s = value.dump();
+  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  return s;
+}
+
+JsonReader::JsonReader(const Json& value, std::string file, std::string path)
+    : value_(&value), file_(std::move(file)), path_(std::move(path)) {}
+
+void JsonReader::fail(const std::string& what) const {
+  throw InputError(file_ + ": " + (path_.empty() ? std::string("(top level)") : path_) + ": " +
+                   what);
+}
+
+void JsonReader::expectObject() const {
+  if (!value_->is_object()) fail(std::string("expected an object, got ") + typeName(*value_));
+}
+
+std::size_t JsonReader::expectArray(std::optional<std::size_t> size) const {
+  if (!value_->is_array()) fail(std::string("expected an array, got ") + typeName(*value_));
+  if (size && value_->size() != *size)
+    fail("expected an array of " + std::to_string(*size) + " numbers, got " +
+         std::to_string(value_->size()) + " elements");
+  return value_->size();
+}
+
+bool JsonReader::has(const std::string& key) const {
+  return value_->is_object() && value_->contains(key) && !(*value_)[key].is_null();
+}
+
+JsonReader JsonReader::at(const std::string& key) const {
+  expectObject();
+  const std::string child = path_.empty() ? key : path_ + "." + key;
+  auto it = value_->find(key);
+  if (it == value_->end() || it->is_null())
+    throw InputError(file_ + ": " + child + ": missing required field");
+  return JsonReader(*it, file_, child);
+}
+
+std::optional<JsonReader> JsonReader::find(const std::string& key) const {
+  expectObject();
+  auto it = value_->find(key);
+  if (it == value_->end() || it->is_null()) return std::nullopt;
+  return JsonReader(*it, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+JsonReader JsonReader::at(std::size_t index) const {
+  expectArray();
+  if (index >= value_->size()) fail("index " + std::to_string(index) + " out of range");
+  return JsonReader((*value_)[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+double JsonReader::number() const {
+  if (!value_->is_number()) fail(std::string("expected a number, got ") + typeName(*value_));
+  const double v = value_->get<double>();
+  if (!std::isfinite(v)) fail("must be a finite number, got " + describeJson(*value_));
+  return v;
+}
+
+double JsonReader::positive() const {
+  const double v = number();
+  if (!(v > 0.0)) fail("must be > 0, got " + describeJson(*value_));
+  return v;
+}
+
+double JsonReader::nonNegative() const {
+  const double v = number();
+  if (v < 0.0) fail("must be >= 0, got " + describeJson(*value_));
+  return v;
+}
+
+std::int64_t JsonReader::integer() const {
+  if (!value_->is_number_integer())
+    fail(std::string("expected an integer, got ") + describeJson(*value_));
+  return value_->get<std::int64_t>();
+}
+
+std::uint64_t JsonReader::unsignedInteger() const {
+  if (!value_->is_number_integer() ||
+      (value_->is_number_integer() && !value_->is_number_unsigned() &&
+       value_->get<std::int64_t>() < 0))
+    fail(std::string("expected an integer >= 0, got ") + describeJson(*value_));
+  return value_->get<std::uint64_t>();
+}
+
+bool JsonReader::boolean() const {
+  if (!value_->is_boolean()) fail(std::string("expected true or false, got ") + typeName(*value_));
+  return value_->get<bool>();
+}
+
+std::string JsonReader::string() const {
+  if (!value_->is_string()) fail(std::string("expected a string, got ") + typeName(*value_));
+  return value_->get<std::string>();
+}
+
+}  // namespace pivot

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace pivot {
+
+/// JSON documents keep their key order, so a file saved again reads like the one loaded.
+using Json = nlohmann::ordered_json;
+
+/// Bad input: the message names the file, the JSON path and what is wrong.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses JSON text; malformed text throws InputError with "file:line:column: ...".
+Json parseJsonText(const std::string& text, const std::string& file);
+/// Reads and parses a file; unreadable files throw InputError.
+Json parseJsonFile(const std::filesystem::path& file);
+/// Writes text to `file` through a temporary file and a rename, so a crash never leaves half a
+/// file behind. Throws InputError when the file cannot be written.
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
+
+/// A view of one value in a JSON document that knows where it is (file and JSON path), so every
+/// error it raises reads like "scenes/x.json: obstacles[2].box.size[0]: must be > 0, got -1".
+class JsonReader {
+ public:
+  JsonReader(const Json& value, std::string file, std::string path = {});
+
+  const Json& value() const { return *value_; }
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+
+  bool has(const std::string& key) const;
+  /// A required member of an object.
+  JsonReader at(const std::string& key) const;
+  /// An optional member of an object; null counts as absent.
+  std::optional<JsonReader> find(const std::string& key) const;
+  /// An element of an array.
+  JsonReader at(std::size_t index) const;
+
+  void expectObject() const;
+  /// Expects an array; with `size` set, of exactly that many elements.
+  std::size_t expectArray(std::optional<std::size_t> size = std::nullopt) const;
+
+  double number() const;    ///< a finite number
+  double positive() const;  ///< a finite number > 0
+  double nonNegative() const;
+  std::int64_t integer() const;
+  std::uint64_t unsignedInteger() const;
+  bool boolean() const;
+  std::string string() const;
+
+  /// Throws InputError "file: path: what".
+  [[noreturn]] void fail(const std::string& what) const;
+
+ private:
+  const Json* value_;
+  std::string file_;
+  std::string path_;
+};
+
+/// A JSON value shown briefly in an error message.
+std::string describeJson(const Json& value);
+
+}  // namespace pivot

@@ -1,0 +1,265 @@
+#include "scene/SceneJson.h"
+
+#include <initializer_list>
+#include <system_error>
+
+namespace pivot {
+
+namespace {
+
+Pose2 readPose(const JsonReader& r) {
+  r.expectArray(3);
+  return {r.at(0).number(), r.at(1).number(), r.at(2).number()};
+}
+
+// The members of `section` that the reader does not know, to be written back on save.
+Json unknownMembers(const Json& section, std::initializer_list<const char*> known) {
+  Json out = Json::object();
+  if (!section.is_object()) return out;
+  for (auto it = section.begin(); it != section.end(); ++it) {
+    bool isKnown = false;
+    for (const char* k : known) isKnown = isKnown || it.key() == k;
+    if (!isKnown) out[it.key()] = it.value();
+  }
+  return out;
+}
+
+// Adds the fields of `extra` that `out` lacks, recursing into objects both have.
+void mergeUnknown(Json& out, const Json& extra) {
+  if (!extra.is_object()) return;
+  for (auto it = extra.begin(); it != extra.end(); ++it) {
+    auto mine = out.find(it.key());
+    if (mine == out.end()) {
+      out[it.key()] = it.value();
+    } else if (mine->is_object() && it->is_object()) {
+      mergeUnknown(*mine, *it);
+    }
+  }
+}
+
+Json poseJson(const Pose2& p) {
+  return Json::array({p.x, p.y, p.yaw});
+}
+
+std::optional<std::filesystem::path> resolveFrom(const std::filesystem::path& source,
+                                                 const std::string& file) {
+  std::error_code ec;
+  const std::filesystem::path p(file);
+  if (p.is_absolute()) {
+    if (std::filesystem::is_regular_file(p, ec)) return p;
+    return std::nullopt;
+  }
+  if (!source.empty()) {
+    std::filesystem::path dir = std::filesystem::absolute(source, ec).parent_path();
+    while (!dir.empty()) {
+      if (std::filesystem::is_regular_file(dir / p, ec)) return (dir / p).lexically_normal();
+      if (dir == dir.root_path()) break;
+      dir = dir.parent_path();
+    }
+  }
+  if (std::filesystem::is_regular_file(p, ec)) return p;
+  return std::nullopt;
+}
+
+Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesystem::path& source) {
+  r.expectObject();
+  Obstacle o;
+  o.name = r.has("name") ? r.at("name").string() : "obstacle_" + std::to_string(index);
+  const bool hasBox = r.has("box"), hasMesh = r.has("mesh");
+  if (hasBox == hasMesh) r.fail("expected exactly one of \"box\" or \"mesh\"");
+  if (hasBox) {
+    const JsonReader b = r.at("box");
+    b.expectObject();
+    BoxObstacle box;
+    const JsonReader c = b.at("center");
+    c.expectArray(2);
+    box.cx = c.at(0).number();
+    box.cy = c.at(1).number();
+    const JsonReader s = b.at("size");
+    s.expectArray(2);
+    box.sx = s.at(0).positive();
+    box.sy = s.at(1).positive();
+    if (auto y = b.find("yaw")) box.yaw = y->number();
+    if (auto h = b.find("height")) box.height = h->positive();
+    o.shape = box;
+    o.extra = unknownMembers(r.value(), {"name", "box"});
+    Json boxExtra = unknownMembers(b.value(), {"center", "size", "yaw", "height"});
+    if (!boxExtra.empty()) o.extra["box"] = boxExtra;
+  } else {
+    const JsonReader m = r.at("mesh");
+    m.expectObject();
+    MeshObstacle mesh;
+    const JsonReader f = m.at("file");
+    mesh.file = f.string();
+    if (mesh.file.empty()) f.fail("must name a mesh file");
+    auto found = resolveFrom(source, mesh.file);
+    if (!found)
+      f.fail("mesh file '" + mesh.file +
+             "' not found (looked beside the scene, in the folders above it and in the working "
+             "directory)");
+    mesh.resolved = *found;
+    if (auto p = m.find("pose")) mesh.pose = readPose(*p);
+    if (auto s = m.find("scale")) mesh.scale = s->positive();
+    o.shape = mesh;
+    o.extra = unknownMembers(r.value(), {"name", "mesh"});
+    Json meshExtra = unknownMembers(m.value(), {"file", "pose", "scale"});
+    if (!meshExtra.empty()) o.extra["mesh"] = meshExtra;
+  }
+  return o;
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> resolveScenePath(const Scene& scene, const std::string& file) {
+  return resolveFrom(scene.source, file);
+}
+
+void recomputeFaceGrasps(Scene& scene) {
+  if (scene.grasps_are_faces)
+    scene.grasps = faceGrasps(scene.object_sx, scene.object_sy, scene.robot);
+}
+
+Scene loadScene(const std::filesystem::path& file) {
+  return parseScene(parseJsonFile(file), file);
+}
+
+Scene parseScene(const Json& doc, const std::filesystem::path& file) {
+  const JsonReader root(doc, file.string());
+  root.expectObject();
+  Scene scene;
+  scene.source = file;
+
+  if (!root.has("format")) root.fail("missing \"format\": expected \"pivot-scene/1\"");
+  const JsonReader format = root.at("format");
+  if (!format.value().is_string() || format.string() != kSceneFormat)
+    format.fail("unknown format " + describeJson(format.value()) + ", expected \"" + kSceneFormat +
+                "\"");
+
+  scene.name = root.has("name") ? root.at("name").string() : file.stem().string();
+  if (auto n = root.find("note")) scene.note = n->string();
+
+  const JsonReader b = root.at("bounds");
+  b.expectArray(4);
+  scene.bounds = {b.at(0).number(), b.at(1).number(), b.at(2).number(), b.at(3).number()};
+  if (!(scene.bounds.xmax > scene.bounds.xmin)) b.at(2).fail("xmax must be > xmin");
+  if (!(scene.bounds.ymax > scene.bounds.ymin)) b.at(3).fail("ymax must be > ymin");
+
+  const JsonReader object = root.at("object");
+  object.expectObject();
+  const JsonReader size = object.at("size");
+  size.expectArray(3);
+  scene.object_sx = size.at(0).positive();
+  scene.object_sy = size.at(1).positive();
+  scene.object_sz = size.at(2).positive();
+
+  if (auto r = root.find("robot")) {
+    r->expectObject();
+    if (auto m = r->find("model")) scene.robot.model = m->string();
+    if (auto f = r->find("footprint")) {
+      f->expectArray(2);
+      scene.robot.depth = f->at(0).positive();
+      scene.robot.width = f->at(1).positive();
+    }
+    if (auto h = r->find("height")) scene.robot.height = h->positive();
+    if (auto g = r->find("grasp_gap")) scene.robot.grasp_gap = g->nonNegative();
+  }
+
+  if (auto g = root.find("grasps")) {
+    if (g->value().is_string()) {
+      if (g->string() != "faces")
+        g->fail("expected \"faces\" or a list of [dx, dy, dyaw], got " + describeJson(g->value()));
+    } else {
+      const std::size_t n = g->expectArray();
+      if (n == 0) g->fail("the list of grasps is empty");
+      scene.grasps_are_faces = false;
+      for (std::size_t i = 0; i < n; ++i) scene.grasps.push_back(readPose(g->at(i)));
+    }
+  }
+  recomputeFaceGrasps(scene);
+
+  scene.start = readPose(root.at("start"));
+  scene.goal = readPose(root.at("goal"));
+
+  if (auto obs = root.find("obstacles")) {
+    const std::size_t n = obs->expectArray();
+    for (std::size_t i = 0; i < n; ++i)
+      scene.obstacles.push_back(readObstacle(obs->at(i), i, file));
+  }
+
+  if (auto p = root.find("planner")) {
+    p->expectObject();
+    PlannerSettings& s = scene.planner;
+    if (auto v = p->find("turning_radius")) s.turning_radius = v->positive();
+    if (auto v = p->find("seed")) s.seed = v->unsignedInteger();
+    if (auto v = p->find("time_limit_s")) s.time_limit_s = v->positive();
+    if (auto v = p->find("walk_turning_radius")) s.walk_turning_radius = v->positive();
+    if (auto v = p->find("walk_linear_max")) s.walk_linear_max = v->nonNegative();
+  }
+
+  scene.extra = unknownMembers(doc, {"format", "name", "note", "bounds", "object", "robot",
+                                     "grasps", "start", "goal", "obstacles", "planner"});
+  auto keepSection = [&](const char* key, std::initializer_list<const char*> known) {
+    if (!doc.contains(key)) return;
+    Json e = unknownMembers(doc[key], known);
+    if (!e.empty()) scene.extra[key] = e;
+  };
+  keepSection("object", {"size"});
+  keepSection("robot", {"model", "footprint", "height", "grasp_gap"});
+  keepSection("planner",
+              {"turning_radius", "seed", "time_limit_s", "walk_turning_radius", "walk_linear_max"});
+  return scene;
+}
+
+Json sceneToJson(const Scene& scene) {
+  Json out = Json::object();
+  out["format"] = kSceneFormat;
+  out["name"] = scene.name;
+  if (!scene.note.empty()) out["note"] = scene.note;
+  out["bounds"] =
+      Json::array({scene.bounds.xmin, scene.bounds.ymin, scene.bounds.xmax, scene.bounds.ymax});
+  out["object"] = {{"size", Json::array({scene.object_sx, scene.object_sy, scene.object_sz})}};
+  out["robot"] = {{"model", scene.robot.model},
+                  {"footprint", Json::array({scene.robot.depth, scene.robot.width})},
+                  {"height", scene.robot.height},
+                  {"grasp_gap", scene.robot.grasp_gap}};
+  if (scene.grasps_are_faces) {
+    out["grasps"] = "faces";
+  } else {
+    Json g = Json::array();
+    for (const Pose2& p : scene.grasps) g.push_back(poseJson(p));
+    out["grasps"] = g;
+  }
+  out["start"] = poseJson(scene.start);
+  out["goal"] = poseJson(scene.goal);
+  Json obstacles = Json::array();
+  for (const Obstacle& o : scene.obstacles) {
+    Json j = Json::object();
+    j["name"] = o.name;
+    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+      j["box"] = {{"center", Json::array({b->cx, b->cy})},
+                  {"size", Json::array({b->sx, b->sy})},
+                  {"yaw", b->yaw},
+                  {"height", b->height}};
+    } else {
+      const auto& m = std::get<MeshObstacle>(o.shape);
+      j["mesh"] = {{"file", m.file}, {"pose", poseJson(m.pose)}, {"scale", m.scale}};
+    }
+    mergeUnknown(j, o.extra);
+    obstacles.push_back(j);
+  }
+  out["obstacles"] = obstacles;
+  const PlannerSettings& s = scene.planner;
+  out["planner"] = {{"turning_radius", s.turning_radius},
+                    {"seed", s.seed},
+                    {"time_limit_s", s.time_limit_s},
+                    {"walk_turning_radius", s.walk_turning_radius},
+                    {"walk_linear_max", s.walk_linear_max}};
+  mergeUnknown(out, scene.extra);
+  return out;
+}
+
+void saveScene(const Scene& scene, const std::filesystem::path& file) {
+  writeFileAtomically(file, sceneToJson(scene).dump(2) + "\n");
+}
+
+}  // namespace pivot

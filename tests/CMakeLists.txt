@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(ompl REQUIRED)
+include(GoogleTest)
+
+# Unit tests of our own code.
+add_executable(pivot_unit_tests
+  unit/Pose2Test.cpp
+  unit/PlanarPathTest.cpp
+  unit/ReedsSheppPropertyTest.cpp
+  unit/DubinsTest.cpp
+  unit/WalkingSteeringTest.cpp
+  unit/SceneJsonTest.cpp
+  unit/SceneErrorTest.cpp
+  unit/CollisionWorldTest.cpp
+  unit/MotionValidatorTest.cpp
+  unit/PlanValidatorTest.cpp
+)
+target_link_libraries(pivot_unit_tests PRIVATE pivot_planner GTest::gtest_main)
+target_compile_definitions(pivot_unit_tests PRIVATE
+  PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIVOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(pivot_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Our implementations checked against well-known reference implementations.
+add_executable(pivot_oracle_tests
+  oracle/ReedsSheppOmplTest.cpp
+)
+target_include_directories(pivot_oracle_tests PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(pivot_oracle_tests PRIVATE pivot_planner ${OMPL_LIBRARIES} GTest::gtest_main)
+gtest_discover_tests(pivot_oracle_tests DISCOVERY_TIMEOUT 60)
+
+# Benchmarks: run by hand (see docs/benchmarks.md); ctest only checks that they run.
+add_executable(pivot_bench_steering bench/SteeringBench.cpp)
+target_include_directories(pivot_bench_steering PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(pivot_bench_steering PRIVATE pivot_planner ${OMPL_LIBRARIES} benchmark::benchmark)
+add_test(NAME bench_steering_smoke
+  COMMAND pivot_bench_steering --benchmark_min_time=0.001)
+
+# Command-line tests of the pivot executable.
+add_test(NAME cli_tests
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,146 @@
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "TestFiles.h"
+#include "collision/CollisionWorld.h"
+#include "collision/SceneCheck.h"
+#include "scene/SceneJson.h"
+
+namespace pivot {
+namespace {
+
+TEST(SceneJson, ReferenceScenesLoadAndCheck) {
+  for (const char* name : {"open_room", "one_passage", "two_passages", "unreachable"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = loadScene(test::sourceFile(std::string("scenes/") + name + ".json"));
+    EXPECT_EQ(scene.name, name);
+    EXPECT_EQ(scene.grasps.size(), 4u);
+    const CollisionWorld world(scene);
+    for (const SceneProblem& p : checkScene(scene, world)) EXPECT_FALSE(p.error) << p.format(scene);
+  }
+}
+
+TEST(SceneJson, FaceGraspsFollowTheDocumentedOrder) {
+  const Scene scene = loadScene(test::sourceFile("scenes/one_passage.json"));
+  const double reach = 0.25 + 0.15 + 0.18;
+  const Pose2 expected[4] = {{reach, 0, std::numbers::pi},
+                             {0, reach, -std::numbers::pi / 2},
+                             {-reach, 0, 0},
+                             {0, -reach, std::numbers::pi / 2}};
+  for (int g = 0; g < 4; ++g) {
+    EXPECT_NEAR(scene.grasps[g].x, expected[g].x, 1e-12);
+    EXPECT_NEAR(scene.grasps[g].y, expected[g].y, 1e-12);
+    EXPECT_NEAR(wrapAngle(scene.grasps[g].yaw - expected[g].yaw), 0.0, 1e-12);
+    // Each grasp's edge frame lies on the face it grasps, facing into the box.
+    const Pose2 edge = edgePoseForGrasp(scene, {0, 0, 0}, g);
+    EXPECT_NEAR(std::hypot(edge.x, edge.y), 0.25, 1e-12);
+    EXPECT_NEAR(wrapAngle(edge.yaw - expected[g].yaw), 0.0, 1e-12);
+    const Pose2 object{1.0, 2.0, 0.3};
+    const Pose2 back = objectPoseFromEdge(scene, edgePoseForGrasp(scene, object, g), g);
+    EXPECT_NEAR(planarDistance(back, object), 0.0, 1e-12);
+    EXPECT_NEAR(angleDistance(back, object), 0.0, 1e-12);
+  }
+}
+
+TEST(SceneJson, DefaultsApplyWhenSectionsAreAbsent) {
+  test::TempDir dir;
+  const auto file = dir.write("min.json", R"({"format": "pivot-scene/1", "bounds": [0, 0, 5, 5],
+    "object": {"size": [0.4, 0.6, 0.7]}, "start": [1, 1, 0], "goal": [4, 4, 1]})");
+  const Scene scene = loadScene(file);
+  EXPECT_EQ(scene.name, "min");
+  EXPECT_EQ(scene.robot.model, "assets/hrp2/hrp2.urdf");
+  EXPECT_DOUBLE_EQ(scene.robot.depth, 0.36);
+  EXPECT_DOUBLE_EQ(scene.robot.width, 0.62);
+  EXPECT_DOUBLE_EQ(scene.robot.height, 1.54);
+  EXPECT_DOUBLE_EQ(scene.robot.grasp_gap, 0.15);
+  EXPECT_TRUE(scene.grasps_are_faces);
+  EXPECT_EQ(scene.grasps.size(), 4u);
+  EXPECT_DOUBLE_EQ(scene.planner.turning_radius, 0.5);
+  EXPECT_EQ(scene.planner.seed, 1u);
+  EXPECT_DOUBLE_EQ(scene.planner.time_limit_s, 60.0);
+  EXPECT_TRUE(scene.obstacles.empty());
+}
+
+TEST(SceneJson, ExplicitGraspListIsKept) {
+  test::TempDir dir;
+  const auto file = dir.write("g.json", R"({"format": "pivot-scene/1", "bounds": [0, 0, 5, 5],
+    "object": {"size": [0.5, 0.5, 0.7]}, "grasps": [[-0.6, 0.1, 0.0], [0.0, 0.7, -1.5]],
+    "start": [2, 2, 0], "goal": [3, 3, 0]})");
+  Scene scene = loadScene(file);
+  ASSERT_EQ(scene.grasps.size(), 2u);
+  EXPECT_FALSE(scene.grasps_are_faces);
+  EXPECT_DOUBLE_EQ(scene.grasps[1].y, 0.7);
+  saveScene(scene, dir.path() / "g2.json");
+  const Scene again = loadScene(dir.path() / "g2.json");
+  ASSERT_EQ(again.grasps.size(), 2u);
+  EXPECT_EQ(again.grasps[0], scene.grasps[0]);
+}
+
+TEST(SceneJson, SaveKeepsNoteAndUnknownFields) {
+  test::TempDir dir;
+  const auto file =
+      dir.write("u.json", R"({"format": "pivot-scene/1", "name": "u", "note": "keep me",
+    "author": {"who": "someone", "when": 2026},
+    "bounds": [0, 0, 5, 5], "object": {"size": [0.5, 0.5, 0.7], "mass_kg": 12},
+    "robot": {"footprint": [0.36, 0.62], "arm_span": 1.1},
+    "start": [2, 2, 0], "goal": [3, 3, 0],
+    "obstacles": [{"name": "b", "color": "red", "box": {"center": [4, 1], "size": [0.2, 0.2], "material": "oak"}}],
+    "planner": {"turning_radius": 0.6, "future_knob": [1, 2]}})");
+  Scene scene = loadScene(file);
+  scene.obstacles[0].name = "renamed";
+  std::get<BoxObstacle>(scene.obstacles[0].shape).cx = 4.2;
+  const auto out = dir.path() / "u2.json";
+  saveScene(scene, out);
+  const Json saved = parseJsonFile(out);
+  EXPECT_EQ(saved["note"], "keep me");
+  EXPECT_EQ(saved["author"]["when"], 2026);
+  EXPECT_EQ(saved["object"]["mass_kg"], 12);
+  EXPECT_EQ(saved["robot"]["arm_span"], 1.1);
+  EXPECT_EQ(saved["obstacles"][0]["color"], "red");
+  EXPECT_EQ(saved["obstacles"][0]["box"]["material"], "oak");
+  EXPECT_EQ(saved["obstacles"][0]["name"], "renamed");
+  EXPECT_DOUBLE_EQ(saved["obstacles"][0]["box"]["center"][0].get<double>(), 4.2);
+  EXPECT_EQ(saved["planner"]["future_knob"], Json::array({1, 2}));
+  EXPECT_DOUBLE_EQ(saved["planner"]["turning_radius"].get<double>(), 0.6);
+  // Known fields come first, in the documented order.
+  EXPECT_EQ(saved.begin().key(), "format");
+  // Loading the saved file gives the same scene again.
+  const Scene again = loadScene(out);
+  EXPECT_EQ(again.obstacles[0].name, "renamed");
+  EXPECT_EQ(sceneToJson(again), sceneToJson(scene));
+  // No temporary file is left behind.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 2);
+}
+
+TEST(SceneJson, ReferenceScenesRoundTrip) {
+  test::TempDir dir;
+  for (const char* name : {"open_room", "two_passages"}) {
+    const Scene scene = loadScene(test::sourceFile(std::string("scenes/") + name + ".json"));
+    saveScene(scene, dir.path() / "s.json");
+    const Scene again = loadScene(dir.path() / "s.json");
+    EXPECT_EQ(sceneToJson(again).dump(), sceneToJson(scene).dump());
+    EXPECT_EQ(again.obstacles.size(), scene.obstacles.size());
+  }
+}
+
+TEST(SceneJson, SavingIntoAMissingFolderFailsCleanly) {
+  test::TempDir dir;
+  const Scene scene = loadScene(test::sourceFile("scenes/open_room.json"));
+  EXPECT_THROW(saveScene(scene, dir.path() / "no" / "such" / "dir.json"), InputError);
+}
+
+TEST(SceneJson, RelativeMeshPathsResolveFromTheFoldersAboveTheScene) {
+  const Scene scene = loadScene(test::testData("corridor.json"));
+  ASSERT_EQ(scene.obstacles.size(), 1u);
+  const auto& mesh = std::get<MeshObstacle>(scene.obstacles[0].shape);
+  EXPECT_EQ(mesh.file, "assets/meshes/column.obj");
+  EXPECT_TRUE(
+      std::filesystem::equivalent(mesh.resolved, test::sourceFile("assets/meshes/column.obj")));
+}
+
+}  // namespace
+}  // namespace pivot
