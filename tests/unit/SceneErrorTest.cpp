@@ -25,6 +25,11 @@ const char* kBase = R"({
   "planner": {"turning_radius": 0.5, "seed": 1, "time_limit_s": 60}
 })";
 
+std::string replaceFirst(std::string text, const std::string& what, const std::string& by) {
+  const std::size_t at = text.find(what);
+  return at == std::string::npos ? text : text.substr(0, at) + by + text.substr(at + what.size());
+}
+
 // Loads and checks a scene the way the command line does; returns the first error, or "".
 std::string firstError(const std::filesystem::path& file) {
   try {
@@ -70,10 +75,10 @@ std::vector<Case> cases() {
   return {
       {"malformed", "{\n  \"format\": \"pivot-scene/1\",\n  \"name\": \n}", ":4:1: malformed JSON"},
       {"empty_file", "", ":1:1: malformed JSON"},
-      {"nan_literal", std::string(kBase).replace(std::string(kBase).find("2.0, 2.0"), 3, "NaN"),
+      {"nan_literal", replaceFirst(kBase, "2.0", "NaN"),
        ":8:13: malformed JSON"},
       {"infinite_number",
-       std::string(kBase).replace(std::string(kBase).find("4.0, 2.0"), 3, "1e999"),
+       replaceFirst(kBase, "4.0", "1e999"),
        ": malformed JSON: number overflow parsing '1e999' (numbers must be finite)"},
       {"binary_garbage", std::string("\x01\x02\xff garbage", 12), ":1:1: malformed JSON"},
       {"top_level_array", "[1, 2]", ": (top level): expected an object, got an array"},
