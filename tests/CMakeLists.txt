@@ -39,3 +39,6 @@ add_test(NAME bench_steering_smoke
 # Command-line tests of the pivot executable.
 add_test(NAME cli_tests
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
+
+# GCC 12 reports a false -Wrestrict inside std::string for this file (GCC bug 105329).
+set_source_files_properties(unit/SceneErrorTest.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

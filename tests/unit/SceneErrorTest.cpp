@@ -259,10 +259,10 @@ TEST(SceneError, MutatedFilesNeverCrash) {
           t[at] = static_cast<char>(rng() % 256);
           break;
         case 1:
-          t.erase(at, 1 + rng() % 8);
+          t = t.substr(0, at) + t.substr(std::min(t.size(), at + 1 + rng() % 8));
           break;
         default:
-          t.insert(at, std::string(1, "{}[]\",:-0e9."[rng() % 12]));
+          t = t.substr(0, at) + "{}[]\",:-0e9."[rng() % 12] + t.substr(at);
           break;
       }
       if (t.empty()) t = "{";
