@@ -2,8 +2,10 @@ add_executable(pivot
   main.cpp
   SceneLoading.cpp
   SceneSummary.cpp
+  PlannerOptions.cpp
   commands/CheckCommand.cpp
   commands/DemoCommand.cpp
+  commands/PlanCommand.cpp
   commands/SteerCommand.cpp
   commands/ValidateCommand.cpp
 )

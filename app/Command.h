@@ -20,6 +20,7 @@ using AddCommand = void (*)(CLI::App& app, CommandRun& run);
 
 void addCheckCommand(CLI::App& app, CommandRun& run);
 void addDemoCommand(CLI::App& app, CommandRun& run);
+void addPlanCommand(CLI::App& app, CommandRun& run);
 void addSteerCommand(CLI::App& app, CommandRun& run);
 void addValidateCommand(CLI::App& app, CommandRun& run);
 

@@ -7,6 +7,10 @@ add_library(pivot_planner
   steering/ReedsShepp.cpp
   steering/Dubins.cpp
   steering/WalkingSteering.cpp
+  roadmap/Roadmap.cpp
+  trace/Trace.cpp
+  trace/TraceJson.cpp
+  trace/TraceReplay.cpp
   collision/Assembly.cpp
   collision/MeshLoader.cpp
   collision/CollisionWorld.cpp
@@ -14,6 +18,15 @@ add_library(pivot_planner
   collision/SceneCheck.cpp
   plan/PlanJson.cpp
   plan/PlanValidator.cpp
+  regrasp/ConfigurationSampler.cpp
+  regrasp/WalkRoadmap.cpp
+  regrasp/VisibilityPrm.cpp
+  regrasp/MultiplexedRoadmaps.cpp
+  regrasp/PlanExtraction.cpp
+  regrasp/Reachability.cpp
+  regrasp/RegraspPlanner.cpp
+  optimize/PlanOptimizer.cpp
+  optimize/PlanningRun.cpp
 )
 target_include_directories(pivot_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pivot_planner

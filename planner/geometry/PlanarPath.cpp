@@ -93,6 +93,21 @@ SpeedBound PlanarPath::speedBound() const {
   return b;
 }
 
+PlanarPath PlanarPath::prefix(double s) const {
+  PlanarPath out(start_, radius_);
+  for (std::size_t i = 0; i < pieces_.size() && pieceOffsets_[i] < s; ++i) {
+    PathPiece p = pieces_[i];
+    const double keep = std::min(p.length, s - pieceOffsets_[i]);
+    if (p.kind == PathPiece::Kind::Linear) {
+      const double t = keep / p.length;
+      p.delta = {p.delta.x * t, p.delta.y * t, p.delta.yaw * t};
+    }
+    p.length = keep;
+    out.append(p);
+  }
+  return out;
+}
+
 std::string PlanarPath::word() const {
   std::string w;
   for (const PathPiece& p : pieces_) {

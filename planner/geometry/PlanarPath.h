@@ -57,6 +57,8 @@ class PlanarPath {
   SpeedBound speedBound(std::size_t piece) const;
   /// The largest bound over all pieces.
   SpeedBound speedBound() const;
+  /// The first `s` of the path (clamped), as a path of its own.
+  PlanarPath prefix(double s) const;
   /// Steering word such as "L+S+R-"; a linear piece is written "I".
   std::string word() const;
 

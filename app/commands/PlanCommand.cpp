@@ -1,0 +1,102 @@
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "Command.h"
+#include "PlannerOptions.h"
+#include "SceneLoading.h"
+#include "optimize/PlanningRun.h"
+#include "plan/PlanJson.h"
+#include "plan/PlanValidator.h"
+#include "trace/TraceJson.h"
+
+namespace pivot::app {
+
+namespace {
+
+struct PlanArgs {
+  std::string scene;
+  std::string out;
+  std::string trace;
+  bool quiet = false;
+  bool no_timings = false;
+  PlannerOptions planner;
+};
+
+void printProgress(const PlannerProgress& p) {
+  std::fprintf(
+      stderr,
+      "\r  %-12s walk %4d  object %4d (critical %3d)  grasp nodes %5d  regrasp links %4d  %6.2f s ",
+      phaseName(p.phase), p.walk_nodes, p.object_nodes, p.critical_nodes, p.grasp_nodes,
+      p.regrasp_links, p.elapsed_s);
+  std::fflush(stderr);
+}
+
+// Clock readings are the only part of a plan that differs between two runs of one seed.
+void dropTimings(Plan& plan) {
+  plan.planning_time_s = 0.0;
+  plan.stats.erase("phase_time_s");
+}
+
+int runPlan(const PlanArgs& args) {
+  auto loaded = loadCheckedScene(args.scene, std::cerr, args.quiet);
+  if (!loaded) return kBadInput;
+  const Scene& scene = loaded->scene;
+  const RegraspSettings settings = args.planner.settingsFor(scene);
+  const std::string out = args.out.empty() ? scene.name + ".plan.json" : args.out;
+
+  const bool showProgress = !args.quiet && ::isatty(STDERR_FILENO);
+  RegraspPlanner planner(scene, settings);
+  PlanningRun run = runPlanning(planner, scene, settings, nullptr,
+                                showProgress ? RegraspPlanner::ProgressCallback(printProgress)
+                                             : RegraspPlanner::ProgressCallback());
+  if (showProgress) std::fprintf(stderr, "\n");
+  if (args.no_timings) dropTimings(run.plan);
+  try {
+    savePlan(run.plan, out);
+    if (!args.trace.empty())
+      saveTrace(planner.trace(),
+                {scene.name, settings.seed, static_cast<int>(scene.grasps.size()),
+                 scene.planner.turning_radius},
+                args.trace);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  }
+  const Plan& plan = run.plan;
+  if (plan.status != PlanStatus::Solved) {
+    std::cout << scene.name << ": " << statusName(plan.status) << ": " << plan.message << " ("
+              << out << ")\n";
+    return kNotSolved;
+  }
+  const PlanReport report = validatePlan(scene, planner.world(), plan);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "%s: solved with %d regrasps in %.2f s: box path %.2f m, walk %.2f m (%s)",
+                scene.name.c_str(), plan.regrasps(), run.plan.planning_time_s, report.object_path_m,
+                report.walk_m, out.c_str());
+  std::cout << buf << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app, CommandRun& run) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "plan",
+      "Plan the box's pivoting path with regrasps (exit 0 solved, 1 not solved, 2 bad input)");
+  sub->add_option("SCENE", args->scene, "pivot-scene/1 file")->required();
+  sub->add_option("--out", args->out, "plan file to write (default: <scene name>.plan.json)");
+  sub->add_option("--trace", args->trace, "also write the planner's trace (pivot-trace/1) here");
+  args->planner.addTo(*sub, true);
+  sub->add_flag("--quiet", args->quiet, "no progress and no warnings on standard error");
+  sub->add_flag(
+      "--no-timings", args->no_timings,
+      "leave clock readings out of the plan, so two runs of one seed give identical files");
+  sub->callback([&run, args] { run = [args] { return runPlan(*args); }; });
+}
+
+}  // namespace pivot::app

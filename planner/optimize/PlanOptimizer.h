@@ -1,0 +1,38 @@
+#pragma once
+
+#include <string>
+
+#include "collision/CollisionWorld.h"
+#include "collision/MotionValidator.h"
+#include "geometry/Random.h"
+#include "plan/Plan.h"
+#include "scene/Scene.h"
+#include "trace/Trace.h"
+
+namespace pivot {
+
+struct OptimizeSettings {
+  int shortcut_attempts = 40;  ///< random shortcut attempts per segment
+};
+
+struct OptimizeReport {
+  double length_before = 0.0;  ///< box path plus walks, m
+  double length_after = 0.0;
+  int shortcuts = 0;
+  int merged_regrasps = 0;
+  bool kept_original = false;  ///< the optimized plan failed validation and was discarded
+};
+
+/// Total path length of a plan: how far the supporting edges travel during transfers plus how
+/// far the robot walks during transits (both measured between samples).
+double planLength(const Plan& plan);
+
+/// Path optimization (paper VI): shortcuts each transfer by Reeds-Shepp re-steering of its
+/// supporting edge and each transit by walking steering around the standing box, and merges
+/// regrasps that change nothing. Every change is validated; the plan only gets shorter, and the
+/// result is checked with the plan validator before it replaces the input. Appends an Optimize
+/// event per accepted change and the final Done phase to `trace`.
+OptimizeReport optimizePlan(const Scene& scene, const CollisionWorld& world, Plan& plan, Rng& rng,
+                            Trace* trace, const OptimizeSettings& settings = {});
+
+}  // namespace pivot

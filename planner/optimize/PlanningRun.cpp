@@ -1,0 +1,39 @@
+#include "optimize/PlanningRun.h"
+
+#include <chrono>
+
+#include "plan/PlanValidator.h"
+
+namespace pivot {
+
+PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
+                        const RegraspSettings& settings, const std::atomic<bool>* cancel,
+                        const RegraspPlanner::ProgressCallback& progress) {
+  PlanningRun run;
+  run.plan = planner.solve(cancel, progress);
+  if (run.plan.status != PlanStatus::Solved) return run;
+  const auto start = std::chrono::steady_clock::now();
+  if (settings.optimize) {
+    // Its own generator, so optimizing never changes what the planner drew.
+    Rng rng(settings.seed ^ 0x9e3779b97f4a7c15ULL);
+    run.optimization = optimizePlan(scene, planner.world(), run.plan, rng, &planner.trace());
+  } else {
+    planner.trace().phase(Phase::Done);
+  }
+  const PlanReport check = validatePlan(scene, planner.world(), run.plan);
+  if (!check.valid()) {
+    run.plan.status = PlanStatus::Failed;
+    run.plan.message = "the planner's path failed validation: " + check.violation->describe();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.plan.planning_time_s += seconds;
+  run.plan.stats["phase_time_s"]["optimization"] = seconds;
+  run.plan.stats["optimized_length_m"] = run.optimization.length_after;
+  run.plan.stats["unoptimized_length_m"] = run.optimization.length_before;
+  run.plan.stats["shortcuts"] = run.optimization.shortcuts;
+  run.plan.stats["merged_regrasps"] = run.optimization.merged_regrasps;
+  return run;
+}
+
+}  // namespace pivot

@@ -1,0 +1,95 @@
+#include "regrasp/ConfigurationSampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pivot {
+
+namespace {
+
+// Bridge attempts per uniform attempt in sample(): bridge tests are about as cheap (at most
+// three collision checks) but succeed far less often.
+constexpr int kBridgeAttemptsPerTry = 10;
+
+// Distance from a point to a rectangle (centre pose, half sizes); 0 inside.
+double pointRectDistance(double x, double y, const Pose2& c, double hx, double hy) {
+  const Pose2 local = relative(c, {x, y, 0.0});
+  const double dx = std::max(std::abs(local.x) - hx, 0.0);
+  const double dy = std::max(std::abs(local.y) - hy, 0.0);
+  return std::hypot(dx, dy);
+}
+
+}  // namespace
+
+ConfigurationSampler::ConfigurationSampler(const Scene& scene, const CollisionWorld& world,
+                                           Assembly body)
+    : scene_(&scene), world_(&world), body_(std::move(body)) {
+  for (const Obstacle& o : scene.obstacles) {
+    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+      obstacles_.push_back({{b->cx, b->cy, b->yaw}, b->sx / 2.0, b->sy / 2.0});
+    } else {
+      const auto& m = std::get<MeshObstacle>(o.shape);
+      obstacles_.push_back({m.pose, 0.0, 0.0});
+    }
+  }
+  // The bounds' walls are obstacles too, with heading 0.
+  const Bounds& b = scene.bounds;
+  const double w = b.xmax - b.xmin, h = b.ymax - b.ymin;
+  obstacles_.push_back({{(b.xmin + b.xmax) / 2, b.ymin - 0.5, 0.0}, w / 2 + 1, 0.5});
+  obstacles_.push_back({{(b.xmin + b.xmax) / 2, b.ymax + 0.5, 0.0}, w / 2 + 1, 0.5});
+  obstacles_.push_back({{b.xmin - 0.5, (b.ymin + b.ymax) / 2, 0.0}, 0.5, h / 2 + 1});
+  obstacles_.push_back({{b.xmax + 0.5, (b.ymin + b.ymax) / 2, 0.0}, 0.5, h / 2 + 1});
+}
+
+Pose2 ConfigurationSampler::uniform(Rng& rng) const {
+  const Bounds& b = scene_->bounds;
+  const double x = rng.uniform(b.xmin, b.xmax);
+  const double y = rng.uniform(b.ymin, b.ymax);
+  return {x, y, rng.angle()};
+}
+
+double ConfigurationSampler::alignedYaw(Rng& rng, double x, double y) const {
+  double best = std::numeric_limits<double>::infinity();
+  double yaw = 0.0;
+  for (const Orientation& o : obstacles_) {
+    const double d = pointRectDistance(x, y, o.pose, o.hx, o.hy);
+    if (d < best) {
+      best = d;
+      yaw = o.pose.yaw;
+    }
+  }
+  const double quarter = std::numbers::pi / 2.0;
+  return wrapAngle(yaw + quarter * static_cast<double>(rng.below(4)) + 0.02 * rng.normal());
+}
+
+std::optional<Pose2> ConfigurationSampler::narrow(Rng& rng) const {
+  Pose2 a = uniform(rng);
+  a.yaw = alignedYaw(rng, a.x, a.y);
+  if (!world_->collides(body_, a)) return std::nullopt;
+  // The second end at about a body's size away: the bridge spans a gap the body barely fits.
+  const double sigma = std::max(0.1, body_.radius);
+  const Pose2 b{a.x + sigma * rng.normal(), a.y + sigma * rng.normal(), a.yaw};
+  if (!world_->collides(body_, b)) return std::nullopt;
+  const Pose2 mid{(a.x + b.x) / 2.0, (a.y + b.y) / 2.0, a.yaw};
+  if (!scene_->bounds.contains(mid.x, mid.y) || world_->collides(body_, mid)) return std::nullopt;
+  return mid;
+}
+
+std::optional<Pose2> ConfigurationSampler::sample(Rng& rng, int tries) const {
+  // A bridge test succeeds a few times in a thousand, a uniform draw most of the time: mixing
+  // them attempt by attempt would return almost only uniform samples. So half the calls are
+  // bridge calls, with many more (cheap) attempts; when no bridge is found they fall back to
+  // uniform draws, so open scenes still get samples.
+  if (rng.uniform() < 0.5) {
+    for (int i = 0; i < tries * kBridgeAttemptsPerTry; ++i)
+      if (auto q = narrow(rng)) return q;
+  }
+  for (int i = 0; i < tries; ++i) {
+    const Pose2 q = uniform(rng);
+    if (!world_->collides(body_, q)) return q;
+  }
+  return std::nullopt;
+}
+
+}  // namespace pivot

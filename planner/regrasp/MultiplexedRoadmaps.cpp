@@ -1,0 +1,205 @@
+#include "regrasp/MultiplexedRoadmaps.h"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+
+namespace pivot {
+
+MultiplexedRoadmaps::MultiplexedRoadmaps(const Scene& scene, const CollisionWorld& world,
+                                         const MotionValidator& validator,
+                                         const ReedsSheppSteering& steering,
+                                         const WalkRoadmap& walks, const RegraspSettings& settings,
+                                         Trace* trace)
+    : scene_(&scene),
+      world_(&world),
+      validator_(&validator),
+      steering_(&steering),
+      walks_(&walks),
+      settings_(&settings),
+      trace_(trace) {
+  const int n = static_cast<int>(scene.grasps.size());
+  for (int g = 0; g < n; ++g) {
+    const Pose2 edgeInObject =
+        compose(scene.grasps[static_cast<std::size_t>(g)], edgeInRobotFrame(scene.robot));
+    heldInEdgeFrame_.push_back(reanchored(transferAssembly(scene, g), edgeInObject));
+    robotHolding_.push_back(holdingRobotAssembly(scene, g));
+  }
+  grasp_.resize(static_cast<std::size_t>(n));
+  grids_.assign(static_cast<std::size_t>(n), PlanarGrid(1.0));
+  regraspNode_.resize(static_cast<std::size_t>(n));
+  global_.resize(static_cast<std::size_t>(n));
+}
+
+int MultiplexedRoadmaps::nodeCount() const {
+  return static_cast<int>(globalNodes_.size());
+}
+
+int MultiplexedRoadmaps::globalId(const GraspNode& n) const {
+  return global_[static_cast<std::size_t>(n.grasp)][static_cast<std::size_t>(n.node)];
+}
+
+PlanarPath MultiplexedRoadmaps::transferPath(int g, int a, int b) const {
+  const Roadmap& r = grasp_[static_cast<std::size_t>(g)];
+  return steering_->path(edgePoseForGrasp(*scene_, r.node(a).q, g),
+                         edgePoseForGrasp(*scene_, r.node(b).q, g));
+}
+
+void MultiplexedRoadmaps::connectInGrasp(int g, int node) {
+  Roadmap& r = grasp_[static_cast<std::size_t>(g)];
+  const Pose2 q = r.node(node).q;
+  const Pose2 edge = edgePoseForGrasp(*scene_, q, g);
+  std::vector<int> near;
+  grids_[static_cast<std::size_t>(g)].near(q.x, q.y, settings_->grasp_radius, near);
+  std::vector<std::pair<double, int>> scored;
+  for (int m : near) {
+    if (m == node || planarDistance(r.node(m).q, q) > settings_->grasp_radius) continue;
+    scored.push_back({steering_->distance(edge, edgePoseForGrasp(*scene_, r.node(m).q, g)), m});
+  }
+  std::sort(scored.begin(), scored.end());
+  int attempts = 0, sameComponent = 0;
+  for (const auto& [d, m] : scored) {
+    if (attempts >= settings_->grasp_neighbors) break;
+    // Edges inside one component only shorten paths: a couple are worth their checks.
+    const bool same = components_.find(globalId({g, node})) == components_.find(globalId({g, m}));
+    if (same && sameComponent >= 2) continue;
+    ++attempts;
+    const PlanarPath path = transferPath(g, node, m);
+    if (!validator_->validate(heldInEdgeFrame_[static_cast<std::size_t>(g)], path)) continue;
+    const int e = r.addEdge(node, m, path.length(), path.word());
+    components_.unite(globalId({g, node}), globalId({g, m}));
+    if (same) ++sameComponent;
+    if (trace_) trace_->edge({RoadmapRef::Kind::Grasp, g}, e, node, m, path.word(), path.length());
+  }
+}
+
+std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind kind) {
+  std::vector<int> free;
+  std::vector<GraspNode> added;
+  for (int g = 0; g < graspCount(); ++g) {
+    if (world_->collides(robotHolding_[static_cast<std::size_t>(g)], q)) continue;
+    Roadmap& r = grasp_[static_cast<std::size_t>(g)];
+    const int node = r.addNode(q, kind);
+    grids_[static_cast<std::size_t>(g)].insert(node, q.x, q.y);
+    global_[static_cast<std::size_t>(g)].push_back(components_.add());
+    globalNodes_.push_back({g, node});
+    const Pose2 robot = robotPoseForGrasp(*scene_, q, g);
+    const int rn = regrasp_.addNode(robot, kind);
+    regraspNode_[static_cast<std::size_t>(g)].push_back(rn);
+    regraspOwner_.push_back({g, node});
+    if (trace_) {
+      trace_->node({RoadmapRef::Kind::Grasp, g}, node, q, kind);
+      trace_->node({RoadmapRef::Kind::Regrasp, 0}, rn, robot, kind);
+    }
+    connectInGrasp(g, node);
+    free.push_back(g);
+    added.push_back({g, node});
+  }
+  // Regrasp links between the free grasps at q; a link between nodes already connected
+  // elsewhere is skipped, since walks are the costliest checks.
+  const PrismPart box = objectPrismAt(*scene_, q);
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    for (std::size_t j = i + 1; j < added.size(); ++j) {
+      const int ga = globalId(added[i]), gb = globalId(added[j]);
+      if (components_.find(ga) == components_.find(gb)) continue;
+      const int ra = regraspNode_[static_cast<std::size_t>(added[i].grasp)]
+                                 [static_cast<std::size_t>(added[i].node)];
+      const int rb = regraspNode_[static_cast<std::size_t>(added[j].grasp)]
+                                 [static_cast<std::size_t>(added[j].node)];
+      auto walk = walks_->query(regrasp_.node(ra).q, regrasp_.node(rb).q, box);
+      if (!walk) continue;
+      const int e = regrasp_.addEdge(ra, rb, walk->length(), "walk");
+      walkOfLink_.push_back(std::move(*walk));
+      components_.unite(ga, gb);
+      if (trace_)
+        trace_->regrasp(e, ra, rb, q, added[i].grasp, added[j].grasp, walkOfLink_.back().length());
+    }
+  }
+  return free;
+}
+
+void MultiplexedRoadmaps::addStart(const Pose2& q) {
+  for (int g : addObjectConfig(q, NodeKind::Start))
+    starts_.push_back(globalId({g, grasp_[static_cast<std::size_t>(g)].nodeCount() - 1}));
+}
+
+void MultiplexedRoadmaps::addGoal(const Pose2& q) {
+  for (int g : addObjectConfig(q, NodeKind::Goal))
+    goals_.push_back(globalId({g, grasp_[static_cast<std::size_t>(g)].nodeCount() - 1}));
+}
+
+bool MultiplexedRoadmaps::connected() {
+  for (int s : starts_)
+    for (int t : goals_)
+      if (components_.find(s) == components_.find(t)) return true;
+  return false;
+}
+
+const PlanarPath* MultiplexedRoadmaps::walkBetween(const GraspNode& a, const GraspNode& b) const {
+  const int ra = regraspNode_[static_cast<std::size_t>(a.grasp)][static_cast<std::size_t>(a.node)];
+  const int rb = regraspNode_[static_cast<std::size_t>(b.grasp)][static_cast<std::size_t>(b.node)];
+  for (int e : regrasp_.incident(ra)) {
+    const RoadmapEdge& edge = regrasp_.edge(e);
+    if ((edge.a == ra && edge.b == rb) || (edge.a == rb && edge.b == ra))
+      return &walkOfLink_[static_cast<std::size_t>(e)];
+  }
+  return nullptr;
+}
+
+std::optional<MultiplexedPath> MultiplexedRoadmaps::findPath() const {
+  // Dijkstra over all roadmaps at once, from every start node to the nearest goal node.
+  const std::size_t n = globalNodes_.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> previous(n, -1);
+  std::vector<char> isGoal(n, 0);
+  for (int t : goals_) isGoal[static_cast<std::size_t>(t)] = 1;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (int s : starts_) {
+    dist[static_cast<std::size_t>(s)] = 0.0;
+    open.push({0.0, s});
+  }
+  int reached = -1;
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > dist[static_cast<std::size_t>(u)]) continue;
+    if (isGoal[static_cast<std::size_t>(u)]) {
+      reached = u;
+      break;
+    }
+    const GraspNode node = globalNodes_[static_cast<std::size_t>(u)];
+    auto relax = [&](int v, double w) {
+      const double nd = d + w;
+      if (nd < dist[static_cast<std::size_t>(v)]) {
+        dist[static_cast<std::size_t>(v)] = nd;
+        previous[static_cast<std::size_t>(v)] = u;
+        open.push({nd, v});
+      }
+    };
+    const Roadmap& r = grasp_[static_cast<std::size_t>(node.grasp)];
+    for (int e : r.incident(node.node)) {
+      const RoadmapEdge& edge = r.edge(e);
+      relax(globalId({node.grasp, edge.a == node.node ? edge.b : edge.a}), edge.length);
+    }
+    const int rn =
+        regraspNode_[static_cast<std::size_t>(node.grasp)][static_cast<std::size_t>(node.node)];
+    for (int e : regrasp_.incident(rn)) {
+      const RoadmapEdge& edge = regrasp_.edge(e);
+      const int other = edge.a == rn ? edge.b : edge.a;
+      relax(globalId(regraspOwner_[static_cast<std::size_t>(other)]),
+            edge.length + settings_->regrasp_cost);
+    }
+  }
+  if (reached < 0) return std::nullopt;
+  MultiplexedPath path;
+  path.cost = dist[static_cast<std::size_t>(reached)];
+  for (int v = reached; v >= 0; v = previous[static_cast<std::size_t>(v)])
+    path.nodes.push_back(globalNodes_[static_cast<std::size_t>(v)]);
+  std::reverse(path.nodes.begin(), path.nodes.end());
+  for (std::size_t i = 1; i < path.nodes.size(); ++i)
+    path.regrasps += path.nodes[i].grasp != path.nodes[i - 1].grasp ? 1 : 0;
+  return path;
+}
+
+}  // namespace pivot

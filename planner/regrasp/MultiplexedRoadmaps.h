@@ -1,0 +1,93 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "collision/Assembly.h"
+#include "collision/CollisionWorld.h"
+#include "collision/MotionValidator.h"
+#include "geometry/PlanarPath.h"
+#include "regrasp/PlannerSettings.h"
+#include "regrasp/WalkRoadmap.h"
+#include "roadmap/PlanarGrid.h"
+#include "roadmap/Roadmap.h"
+#include "scene/Scene.h"
+#include "steering/ReedsShepp.h"
+#include "trace/Trace.h"
+
+namespace pivot {
+
+/// A node of the multiplexed roadmaps: node `node` of grasp `grasp`'s manipulation roadmap.
+struct GraspNode {
+  int grasp = 0;
+  int node = 0;
+  friend bool operator==(const GraspNode&, const GraspNode&) = default;
+};
+
+/// A path through the multiplexed roadmaps: consecutive nodes are joined either by a
+/// manipulation edge (same grasp) or by a regrasp link (same box pose, another grasp).
+struct MultiplexedPath {
+  std::vector<GraspNode> nodes;
+  double cost = 0.0;
+  int regrasps = 0;
+};
+
+/// One manipulation roadmap per grasp, for robot + arms + box moving together with the grasp's
+/// supporting edge on a Reeds-Shepp curve, and the regrasp roadmap whose links are walks of the
+/// robot alone from one grasp to another around the standing box (paper IV, Fig. 6 and 7).
+class MultiplexedRoadmaps {
+ public:
+  MultiplexedRoadmaps(const Scene& scene, const CollisionWorld& world,
+                      const MotionValidator& validator, const ReedsSheppSteering& steering,
+                      const WalkRoadmap& walks, const RegraspSettings& settings, Trace* trace);
+
+  /// PlanWithObjectConfig without the search: for every grasp whose robot is free with the box
+  /// at q, adds a node to that grasp's roadmap and links it to its neighbours, then links the
+  /// free grasps at q through the regrasp roadmap. Returns the grasps that got a node.
+  std::vector<int> addObjectConfig(const Pose2& q, NodeKind kind);
+  /// As addObjectConfig, and the new nodes join the start (or goal) set.
+  void addStart(const Pose2& q);
+  void addGoal(const Pose2& q);
+
+  /// True when some start node and some goal node are in one connected component.
+  bool connected();
+  /// FindPath: the cheapest path from the start set to the goal set, if any.
+  std::optional<MultiplexedPath> findPath() const;
+
+  /// The grasp's supporting edge moving from a's box pose to b's: the transfer path.
+  PlanarPath transferPath(int grasp, int a, int b) const;
+  /// The robot's walk of a regrasp link between two nodes at one box pose.
+  const PlanarPath* walkBetween(const GraspNode& a, const GraspNode& b) const;
+
+  const Roadmap& graspRoadmap(int g) const { return grasp_[static_cast<std::size_t>(g)]; }
+  const Roadmap& regraspRoadmap() const { return regrasp_; }
+  int graspCount() const { return static_cast<int>(grasp_.size()); }
+  int nodeCount() const;
+
+ private:
+  int globalId(const GraspNode& n) const;
+  void connectInGrasp(int g, int node);
+
+  const Scene* scene_;
+  const CollisionWorld* world_;
+  const MotionValidator* validator_;
+  const ReedsSheppSteering* steering_;
+  const WalkRoadmap* walks_;
+  const RegraspSettings* settings_;
+  Trace* trace_;
+
+  std::vector<Assembly> heldInEdgeFrame_;  ///< robot + box for each grasp, in its edge frame
+  std::vector<Assembly> robotHolding_;     ///< robot holding volume for each grasp, object frame
+  std::vector<Roadmap> grasp_;             ///< nodes are box poses
+  std::vector<PlanarGrid> grids_;
+  Roadmap regrasp_;                            ///< nodes are robot poses
+  std::vector<std::vector<int>> regraspNode_;  ///< [grasp][node] -> regrasp roadmap node
+  std::vector<GraspNode> regraspOwner_;        ///< regrasp node -> grasp node
+  std::vector<PlanarPath> walkOfLink_;         ///< regrasp edge -> walk from edge.a to edge.b
+  std::vector<std::vector<int>> global_;       ///< [grasp][node] -> global id
+  std::vector<GraspNode> globalNodes_;
+  UnionFind components_;
+  std::vector<int> starts_, goals_;  ///< global ids
+};
+
+}  // namespace pivot

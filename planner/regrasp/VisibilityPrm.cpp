@@ -1,0 +1,154 @@
+#include "regrasp/VisibilityPrm.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pivot {
+
+namespace {
+
+const RoadmapRef kObject{RoadmapRef::Kind::Object, 0};
+
+// Critical configurations closer than this to an existing one add nothing new.
+constexpr double kCriticalMergeM = 0.05;
+constexpr double kCriticalMergeRad = 0.1;
+
+}  // namespace
+
+VisibilityPrm::VisibilityPrm(const Scene& scene, const CollisionWorld& world,
+                             const MotionValidator& validator, const ReedsSheppSteering& steering,
+                             const RegraspSettings& settings, Trace* trace)
+    : scene_(&scene),
+      world_(&world),
+      validator_(&validator),
+      steering_(&steering),
+      settings_(&settings),
+      trace_(trace),
+      box_(objectAssembly(scene)),
+      sampler_(scene, world, objectAssembly(scene)),
+      grid_(1.0) {
+  for (std::size_t g = 0; g < scene.grasps.size(); ++g)
+    heldByGrasp_.push_back(transferAssembly(scene, static_cast<int>(g)));
+}
+
+int VisibilityPrm::addNode(const Pose2& q, NodeKind kind) {
+  const int id = roadmap_.addNode(q, kind);
+  grid_.insert(id, q.x, q.y);
+  if (kind == NodeKind::Guard || kind == NodeKind::Start || kind == NodeKind::Goal)
+    guards_.push_back(id);
+  if (kind == NodeKind::Critical) critical_.push_back(id);
+  if (trace_) trace_->node(kObject, id, q, kind);
+  return id;
+}
+
+void VisibilityPrm::addEdge(int a, int b, const PlanarPath& path) {
+  const int e = roadmap_.addEdge(a, b, path.length(), path.word());
+  if (trace_) trace_->edge(kObject, e, a, b, path.word(), path.length());
+  addCriticalNodes(a, b, path);
+}
+
+bool VisibilityPrm::sees(const Pose2& from, const Pose2& to, PlanarPath* path) const {
+  PlanarPath p = steering_->path(from, to);
+  if (!validator_->validate(box_, p)) return false;
+  if (path) *path = std::move(p);
+  return true;
+}
+
+void VisibilityPrm::addCriticalNodes(int a, int b, const PlanarPath& path) {
+  // Where the robot holding the box with some grasp collides along the edge, the ends of the
+  // free stretches are where it would have to let go or take hold.
+  std::vector<double> cuts;
+  for (const Assembly& held : heldByGrasp_) {
+    const auto free = validator_->freeIntervals(held, path, settings_->critical_resolution);
+    if (free.size() == 1 && free[0].begin == 0.0 && free[0].end >= path.length()) continue;
+    for (const PathInterval& i : free) {
+      if (i.begin > 0.0) cuts.push_back(i.begin);
+      if (i.end < path.length()) cuts.push_back(i.end);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<int> near;
+  for (double s : cuts) {
+    const Pose2 q = path.at(s);
+    grid_.near(q.x, q.y, kCriticalMergeM, near);
+    bool known = false;
+    for (int n : near) {
+      const Pose2& p = roadmap_.node(n).q;
+      known = known ||
+              (planarDistance(p, q) < kCriticalMergeM && angleDistance(p, q) < kCriticalMergeRad);
+    }
+    if (known) continue;
+    const int c = addNode(q, NodeKind::Critical);
+    // The critical node lies on the edge: link it to both ends when steering allows.
+    PlanarPath piece;
+    if (sees(roadmap_.node(a).q, q, &piece)) {
+      const int e = roadmap_.addEdge(a, c, piece.length(), piece.word());
+      if (trace_) trace_->edge(kObject, e, a, c, piece.word(), piece.length());
+    }
+    if (sees(q, roadmap_.node(b).q, &piece)) {
+      const int e = roadmap_.addEdge(c, b, piece.length(), piece.word());
+      if (trace_) trace_->edge(kObject, e, c, b, piece.word(), piece.length());
+    }
+  }
+}
+
+bool VisibilityPrm::finished() const {
+  return failures_ >= settings_->visibility_stop ||
+         roadmap_.nodeCount() >= settings_->visibility_max_nodes;
+}
+
+std::vector<int> VisibilityPrm::nearest(const Pose2& q, double radius, std::size_t count) const {
+  std::vector<int> near;
+  grid_.near(q.x, q.y, radius, near);
+  std::vector<std::pair<double, int>> scored;
+  for (int n : near) {
+    const Pose2& p = roadmap_.node(n).q;
+    if (planarDistance(p, q) > radius) continue;
+    scored.push_back({steering_->distance(q, p), n});
+  }
+  std::sort(scored.begin(), scored.end());
+  std::vector<int> out;
+  for (std::size_t i = 0; i < scored.size() && i < count; ++i) out.push_back(scored[i].second);
+  return out;
+}
+
+bool VisibilityPrm::step(Rng& rng) {
+  if (finished()) return false;
+  const auto sample = sampler_.sample(rng);
+  if (!sample) {
+    ++failures_;
+    return !finished();
+  }
+  const Pose2 q = *sample;
+  // One visible guard per component is enough to decide; nearest guards first.
+  std::vector<std::pair<double, int>> candidates;
+  for (int g : guards_) {
+    const Pose2& p = roadmap_.node(g).q;
+    if (planarDistance(p, q) <= settings_->visibility_radius)
+      candidates.push_back({steering_->distance(q, p), g});
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::pair<int, PlanarPath>> seen;  // guard, path from q
+  std::vector<int> components;
+  for (const auto& [d, g] : candidates) {
+    const int comp = roadmap_.component(g);
+    if (std::find(components.begin(), components.end(), comp) != components.end()) continue;
+    PlanarPath path;
+    if (!sees(q, roadmap_.node(g).q, &path)) continue;
+    components.push_back(comp);
+    seen.push_back({g, std::move(path)});
+  }
+  if (seen.empty()) {
+    addNode(q, NodeKind::Guard);
+    failures_ = 0;
+  } else if (seen.size() >= 2) {
+    const int c = addNode(q, NodeKind::Connector);
+    for (const auto& [g, path] : seen) addEdge(c, g, path);
+    ++failures_;
+  } else {
+    ++failures_;
+  }
+  return !finished();
+}
+
+}  // namespace pivot

@@ -1,0 +1,315 @@
+#include "trace/TraceJson.h"
+
+#include <limits>
+
+namespace pivot {
+
+namespace {
+
+constexpr int kMaxGrasps = 1000000;
+
+const char* typeName(TraceEvent::Type type) {
+  switch (type) {
+    case TraceEvent::Type::Phase:
+      return "phase";
+    case TraceEvent::Type::Node:
+      return "node";
+    case TraceEvent::Type::Edge:
+      return "edge";
+    case TraceEvent::Type::Regrasp:
+      return "regrasp";
+    case TraceEvent::Type::Solution:
+      return "solution";
+    case TraceEvent::Type::Optimize:
+      return "optimize";
+  }
+  return "phase";
+}
+
+Json poseJson(const Pose2& p) {
+  return Json::array({p.x, p.y, p.yaw});
+}
+
+// Strings the planner did not make valid UTF-8 (optimizer text) must not abort a save.
+std::string dumpCompact(const Json& j) {
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+Pose2 readPose(const JsonReader& r) {
+  r.expectArray(3);
+  return {r.at(0).number(), r.at(1).number(), r.at(2).number()};
+}
+
+int readIndex(const JsonReader& r) {
+  const std::int64_t v = r.integer();
+  if (v < 0 || v > std::numeric_limits<int>::max())
+    r.fail("must be an index >= 0, got " + describeJson(r.value()));
+  return static_cast<int>(v);
+}
+
+int readGrasp(const JsonReader& r, int grasps) {
+  const int g = readIndex(r);
+  if (g >= grasps)
+    r.fail("grasp " + std::to_string(g) + " does not exist: the trace has " +
+           std::to_string(grasps) + " grasps");
+  return g;
+}
+
+TraceEvent::Type readType(const JsonReader& r) {
+  const std::string s = r.string();
+  for (auto t : {TraceEvent::Type::Phase, TraceEvent::Type::Node, TraceEvent::Type::Edge,
+                 TraceEvent::Type::Regrasp, TraceEvent::Type::Solution, TraceEvent::Type::Optimize})
+    if (s == typeName(t)) return t;
+  r.fail("unknown event type " + describeJson(r.value()) +
+         ", expected \"phase\", \"node\", \"edge\", \"regrasp\", \"solution\" or \"optimize\"");
+}
+
+Phase readPhase(const JsonReader& r) {
+  const std::string s = r.string();
+  for (int i = 0; i <= static_cast<int>(Phase::Done); ++i)
+    if (s == phaseName(static_cast<Phase>(i))) return static_cast<Phase>(i);
+  r.fail("unknown phase " + describeJson(r.value()) +
+         ", expected walk, visibility, seeding, diffusion, optimization or done");
+}
+
+NodeKind readKind(const JsonReader& r) {
+  const std::string s = r.string();
+  std::string known;
+  for (int i = 0; i <= static_cast<int>(NodeKind::Walk); ++i) {
+    const char* name = nodeKindName(static_cast<NodeKind>(i));
+    if (s == name) return static_cast<NodeKind>(i);
+    known += (i == 0 ? "" : ", ") + std::string(name);
+  }
+  r.fail("unknown node kind " + describeJson(r.value()) + ", expected one of " + known);
+}
+
+RoadmapRef readRoadmap(const JsonReader& r, int grasps) {
+  const std::string s = r.string();
+  RoadmapRef ref;
+  if (s == "object") return ref;
+  if (s == "regrasp") return {RoadmapRef::Kind::Regrasp, 0};
+  if (s == "walk") return {RoadmapRef::Kind::Walk, 0};
+  const std::string prefix = "grasp ";
+  if (s.rfind(prefix, 0) == 0 && s.size() > prefix.size() && s.size() <= prefix.size() + 7 &&
+      s.find_first_not_of("0123456789", prefix.size()) == std::string::npos) {
+    ref = {RoadmapRef::Kind::Grasp, std::stoi(s.substr(prefix.size()))};
+    // Only the spelling name() writes, so a file saved again is the same text.
+    if (ref.name() == s) {
+      if (ref.grasp >= grasps)
+        r.fail("\"" + s + "\" does not exist: the trace has " + std::to_string(grasps) + " grasps");
+      return ref;
+    }
+  }
+  r.fail("unknown roadmap " + describeJson(r.value()) +
+         ", expected \"object\", \"grasp <index>\", \"regrasp\" or \"walk\"");
+}
+
+// Node and edge counts of every roadmap so far, to check each event against what exists.
+class RoadmapCounts {
+ public:
+  explicit RoadmapCounts(int grasps)
+      : nodes_(3 + static_cast<std::size_t>(grasps), 0), edges_(nodes_.size(), 0) {}
+
+  void addNode(const RoadmapRef& ref, const JsonReader& id, int value) {
+    int& n = nodes_[slot(ref)];
+    if (value != n)
+      id.fail("node " + std::to_string(value) + " added to the " + ref.name() +
+              " roadmap, which has " + std::to_string(n) + " nodes: expected id " +
+              std::to_string(n));
+    ++n;
+  }
+
+  void addEdge(const RoadmapRef& ref, const JsonReader& id, int value, const JsonReader& a, int va,
+               const JsonReader& b, int vb) {
+    const int n = nodes_[slot(ref)];
+    for (auto [r, v] : {std::pair<const JsonReader*, int>{&a, va}, {&b, vb}})
+      if (v >= n)
+        r->fail("node " + std::to_string(v) + " does not exist yet: the " + ref.name() +
+                " roadmap has " + std::to_string(n) + " nodes");
+    int& m = edges_[slot(ref)];
+    if (value != m)
+      id.fail("edge " + std::to_string(value) + " added to the " + ref.name() +
+              " roadmap, which has " + std::to_string(m) + " edges: expected id " +
+              std::to_string(m));
+    ++m;
+  }
+
+ private:
+  static std::size_t slot(const RoadmapRef& ref) {
+    switch (ref.kind) {
+      case RoadmapRef::Kind::Object:
+        return 0;
+      case RoadmapRef::Kind::Regrasp:
+        return 1;
+      case RoadmapRef::Kind::Walk:
+        return 2;
+      case RoadmapRef::Kind::Grasp:
+        break;
+    }
+    return 3 + static_cast<std::size_t>(ref.grasp);
+  }
+
+  std::vector<int> nodes_;
+  std::vector<int> edges_;
+};
+
+TraceEvent readEvent(const JsonReader& r, int grasps, RoadmapCounts& counts) {
+  r.expectObject();
+  TraceEvent e;
+  e.type = readType(r.at("type"));
+  switch (e.type) {
+    case TraceEvent::Type::Phase:
+      e.phase = readPhase(r.at("phase"));
+      break;
+    case TraceEvent::Type::Node: {
+      e.roadmap = readRoadmap(r.at("roadmap"), grasps);
+      const JsonReader id = r.at("id");
+      e.id = readIndex(id);
+      e.q = readPose(r.at("q"));
+      e.kind = readKind(r.at("kind"));
+      counts.addNode(e.roadmap, id, e.id);
+      break;
+    }
+    case TraceEvent::Type::Edge:
+    case TraceEvent::Type::Regrasp: {
+      if (e.type == TraceEvent::Type::Edge)
+        e.roadmap = readRoadmap(r.at("roadmap"), grasps);
+      else
+        e.roadmap.kind = RoadmapRef::Kind::Regrasp;
+      const JsonReader id = r.at("id"), a = r.at("a"), b = r.at("b");
+      e.id = readIndex(id);
+      e.a = readIndex(a);
+      e.b = readIndex(b);
+      if (e.type == TraceEvent::Type::Edge) {
+        e.word = r.at("word").string();
+      } else {
+        e.q = readPose(r.at("q"));
+        e.from_grasp = readGrasp(r.at("from_grasp"), grasps);
+        e.to_grasp = readGrasp(r.at("to_grasp"), grasps);
+      }
+      e.length = r.at("length").nonNegative();
+      counts.addEdge(e.roadmap, id, e.id, a, e.a, b, e.b);
+      break;
+    }
+    case TraceEvent::Type::Solution: {
+      e.length = r.at("length").nonNegative();
+      const JsonReader n = r.at("regrasps");
+      e.regrasps = readIndex(n);
+      break;
+    }
+    case TraceEvent::Type::Optimize:
+      e.text = r.at("text").string();
+      e.length = r.at("length").nonNegative();
+      break;
+  }
+  return e;
+}
+
+}  // namespace
+
+Json traceEventToJson(const TraceEvent& e) {
+  Json j = Json::object();
+  j["type"] = typeName(e.type);
+  switch (e.type) {
+    case TraceEvent::Type::Phase:
+      j["phase"] = phaseName(e.phase);
+      break;
+    case TraceEvent::Type::Node:
+      j["roadmap"] = e.roadmap.name();
+      j["id"] = e.id;
+      j["q"] = poseJson(e.q);
+      j["kind"] = nodeKindName(e.kind);
+      break;
+    case TraceEvent::Type::Edge:
+      j["roadmap"] = e.roadmap.name();
+      j["id"] = e.id;
+      j["a"] = e.a;
+      j["b"] = e.b;
+      j["word"] = e.word;
+      j["length"] = e.length;
+      break;
+    case TraceEvent::Type::Regrasp:
+      j["id"] = e.id;
+      j["a"] = e.a;
+      j["b"] = e.b;
+      j["q"] = poseJson(e.q);
+      j["from_grasp"] = e.from_grasp;
+      j["to_grasp"] = e.to_grasp;
+      j["length"] = e.length;
+      break;
+    case TraceEvent::Type::Solution:
+      j["length"] = e.length;
+      j["regrasps"] = e.regrasps;
+      break;
+    case TraceEvent::Type::Optimize:
+      j["text"] = e.text;
+      j["length"] = e.length;
+      break;
+  }
+  return j;
+}
+
+std::string traceToText(const std::vector<TraceEvent>& events, const TraceHeader& header) {
+  // Header fields one per line and one event per line: a trace of thousands of events stays
+  // readable and diffable, and a reader can grep it.
+  std::string out = "{\n";
+  out += "  \"format\": " + dumpCompact(kTraceFormat) + ",\n";
+  out += "  \"scene\": " + dumpCompact(header.scene) + ",\n";
+  out += "  \"seed\": " + dumpCompact(header.seed) + ",\n";
+  out += "  \"grasps\": " + dumpCompact(header.grasps) + ",\n";
+  out += "  \"turning_radius\": " + dumpCompact(header.turning_radius) + ",\n";
+  out += "  \"events\": [";
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    out += i == 0 ? "\n    " : ",\n    ";
+    out += dumpCompact(traceEventToJson(events[i]));
+  }
+  out += events.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
+}
+
+std::string traceToText(const Trace& trace, const TraceHeader& header) {
+  return traceToText(trace.events(), header);
+}
+
+void saveTrace(const std::vector<TraceEvent>& events, const TraceHeader& header,
+               const std::filesystem::path& file) {
+  writeFileAtomically(file, traceToText(events, header));
+}
+
+void saveTrace(const Trace& trace, const TraceHeader& header, const std::filesystem::path& file) {
+  saveTrace(trace.events(), header, file);
+}
+
+TraceFile loadTrace(const std::filesystem::path& file) {
+  return parseTrace(parseJsonFile(file), file.string());
+}
+
+TraceFile parseTrace(const Json& doc, const std::string& file) {
+  const JsonReader root(doc, file);
+  root.expectObject();
+  if (!root.has("format")) root.fail("missing \"format\": expected \"pivot-trace/1\"");
+  const JsonReader format = root.at("format");
+  if (!format.value().is_string() || format.string() != kTraceFormat)
+    format.fail("unknown format " + describeJson(format.value()) + ", expected \"" + kTraceFormat +
+                "\"");
+
+  TraceFile out;
+  out.header.scene = root.at("scene").string();
+  out.header.seed = root.at("seed").unsignedInteger();
+  const JsonReader grasps = root.at("grasps");
+  const std::int64_t g = grasps.integer();
+  if (g < 0 || g > kMaxGrasps)
+    grasps.fail("must be a number of grasps >= 0, got " + describeJson(grasps.value()));
+  out.header.grasps = static_cast<int>(g);
+  out.header.turning_radius = root.at("turning_radius").positive();
+
+  const JsonReader events = root.at("events");
+  const std::size_t n = events.expectArray();
+  out.events.reserve(n);
+  RoadmapCounts counts(out.header.grasps);
+  for (std::size_t i = 0; i < n; ++i)
+    out.events.push_back(readEvent(events.at(i), out.header.grasps, counts));
+  return out;
+}
+
+}  // namespace pivot
