@@ -16,6 +16,7 @@ add_executable(pivot_unit_tests
   unit/MotionValidatorTest.cpp
   unit/PlanValidatorTest.cpp
   unit/TraceTest.cpp
+  unit/WalkRoadmapTest.cpp
 )
 target_link_libraries(pivot_unit_tests PRIVATE pivot_planner GTest::gtest_main)
 target_compile_definitions(pivot_unit_tests PRIVATE

@@ -112,6 +112,11 @@ bool RegraspPlanner::seedPending() {
 }
 
 bool RegraspPlanner::diffuse() {
+  // Narrow passages stay hard to hit by growing trees: keep adding passage crossings.
+  if (rng_.uniform() < 0.25) {
+    if (prm_->samplePassage(rng_)) seedPending();
+    return true;
+  }
   // Dynamic-domain RRT over box poses, from the nearest object node (paper Fig. 7, lines 20-29).
   const Pose2 target = rng_.uniform() < 0.5
                            ? prm_->sampler().uniform(rng_)

@@ -112,9 +112,42 @@ std::vector<int> VisibilityPrm::nearest(const Pose2& q, double radius, std::size
   return out;
 }
 
+bool VisibilityPrm::crossPassage(const Pose2& q) {
+  // A narrow place is crossed along its axis: straight through, from just outside on one side
+  // to just outside on the other. Random samples almost never line up like that.
+  for (double d : {0.9, 0.6}) {
+    const Pose2 back = compose(q, {-d, 0.0, 0.0});
+    const Pose2 ahead = compose(q, {d, 0.0, 0.0});
+    PlanarPath in, out;
+    if (!sees(back, q, &in) || !sees(q, ahead, &out)) continue;
+    const int a = addNode(back, NodeKind::Guard);
+    const int m = addNode(q, NodeKind::Connector);
+    const int b = addNode(ahead, NodeKind::Guard);
+    addEdge(a, m, in);
+    addEdge(m, b, out);
+    return true;
+  }
+  return false;
+}
+
+bool VisibilityPrm::samplePassage(Rng& rng) {
+  for (int i = 0; i < 20; ++i) {
+    if (auto q = sampler_.narrow(rng)) return crossPassage(*q);
+  }
+  return false;
+}
+
 bool VisibilityPrm::step(Rng& rng) {
   if (finished()) return false;
-  const auto sample = sampler_.sample(rng);
+  std::optional<Pose2> sample;
+  if (rng.uniform() < 0.5) {
+    for (int i = 0; i < 20 && !sample; ++i) sample = sampler_.narrow(rng);
+    if (sample && crossPassage(*sample)) {
+      failures_ = 0;
+      return !finished();
+    }
+  }
+  if (!sample) sample = sampler_.sample(rng);
   if (!sample) {
     ++failures_;
     return !finished();

@@ -21,6 +21,9 @@ namespace pivot {
 /// or more components becomes a connector and joins them; others are dropped. Before a
 /// connector's edge goes in, it is checked again with the robot of each grasp attached: the ends
 /// of the stretches where the robot is free become critical nodes, the candidate regrasp places.
+/// A sample from the narrow-passage sampler is first tried as a passage crossing: it and two
+/// poses just outside the passage along its heading go in with the two straight edges between
+/// them (the outer two as guards), since only such aligned triples get a box through a slot.
 class VisibilityPrm {
  public:
   VisibilityPrm(const Scene& scene, const CollisionWorld& world, const MotionValidator& validator,
@@ -35,6 +38,9 @@ class VisibilityPrm {
   /// settings.visibility_stop samples in a row, or the node cap).
   bool step(Rng& rng);
   bool finished() const;
+  /// One attempt at a passage crossing (see above), outside the visibility stop rule; the
+  /// diffusion phase keeps making them. True when one went in.
+  bool samplePassage(Rng& rng);
 
   /// Nearest nodes by Reeds-Shepp distance among those within `radius` (planar), nearest first.
   std::vector<int> nearest(const Pose2& q, double radius, std::size_t count) const;
@@ -47,6 +53,7 @@ class VisibilityPrm {
 
  private:
   bool sees(const Pose2& from, const Pose2& to, PlanarPath* path) const;
+  bool crossPassage(const Pose2& q);
   void addCriticalNodes(int a, int b, const PlanarPath& path);
 
   const Scene* scene_;
