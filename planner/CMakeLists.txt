@@ -13,6 +13,7 @@ add_library(pivot_planner
   trace/TraceReplay.cpp
   collision/Assembly.cpp
   collision/MeshLoader.cpp
+  collision/RectDistance.cpp
   collision/CollisionWorld.cpp
   collision/MotionValidator.cpp
   collision/SceneCheck.cpp

@@ -13,12 +13,13 @@ add_executable(pivot_unit_tests
   unit/SceneJsonTest.cpp
   unit/SceneErrorTest.cpp
   unit/CollisionWorldTest.cpp
+  unit/RectDistanceTest.cpp
   unit/MotionValidatorTest.cpp
   unit/PlanValidatorTest.cpp
   unit/TraceTest.cpp
   unit/WalkRoadmapTest.cpp
 )
-target_link_libraries(pivot_unit_tests PRIVATE pivot_planner GTest::gtest_main)
+target_link_libraries(pivot_unit_tests PRIVATE pivot_planner fcl GTest::gtest_main)
 target_compile_definitions(pivot_unit_tests PRIVATE
   PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIVOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(pivot_unit_tests DISCOVERY_TIMEOUT 60)

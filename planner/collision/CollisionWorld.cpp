@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "collision/MeshLoader.h"
+#include "collision/RectDistance.h"
 #include "scene/JsonReader.h"
 
 namespace pivot {
@@ -27,8 +28,15 @@ struct StaticObject {
 }  // namespace
 
 struct CollisionWorld::Impl {
+  // Every static object in FCL, named; boxes and the bounds' walls also as floor rectangles.
   std::vector<StaticObject> obstacles;
-  fcl::DynamicAABBTreeCollisionManagerd manager;
+  // Box prisms standing on the floor overlap any other such prism in height, so their exact 2D
+  // footprint distance is the prisms' distance: much faster than FCL's general algorithms.
+  std::vector<FloorRect> rects;
+  std::vector<std::size_t> rectObstacle;  // rect -> index in `obstacles`
+  // Meshes may have any shape in 3D: they stay with FCL.
+  fcl::DynamicAABBTreeCollisionManagerd meshes;
+  bool hasMeshes = false;
 
   // Box shapes of moving parts, kept so queries do not allocate.
   struct CachedBox {
@@ -92,6 +100,8 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
       object = std::make_unique<fcl::CollisionObjectd>(
           std::make_shared<fcl::Boxd>(b->sx, b->sy, b->height),
           prismTransform({b->cx, b->cy, b->yaw}, b->height));
+      impl_->rects.push_back(FloorRect::make({b->cx, b->cy, b->yaw}, b->sx, b->sy));
+      impl_->rectObstacle.push_back(impl_->obstacles.size());
     } else {
       const auto& m = std::get<MeshObstacle>(obstacle.shape);
       TriangleMesh mesh;
@@ -115,6 +125,9 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
       model->endModel();
       fcl::Transform3d t = prismTransform(m.pose, 0.0);
       object = std::make_unique<fcl::CollisionObjectd>(model, t);
+      object->computeAABB();
+      impl_->meshes.registerObject(object.get());
+      impl_->hasMeshes = true;
     }
     object->computeAABB();
     impl_->obstacles.push_back({obstacle.name, std::move(object)});
@@ -135,10 +148,11 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
         std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(wall[2], wall[3], h),
                                                 prismTransform({wall[0], wall[1], 0.0}, h));
     object->computeAABB();
+    impl_->rects.push_back(FloorRect::make({wall[0], wall[1], 0.0}, wall[2], wall[3]));
+    impl_->rectObstacle.push_back(impl_->obstacles.size());
     impl_->obstacles.push_back({kBoundsName, std::move(object)});
   }
-  for (StaticObject& o : impl_->obstacles) impl_->manager.registerObject(o.object.get());
-  impl_->manager.setup();
+  impl_->meshes.setup();
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -147,14 +161,22 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 bool CollisionWorld::collides(const Assembly& a, const Pose2& frame, const PrismPart* also) const {
   ++counters_.collision;
-  std::optional<fcl::CollisionObjectd> other;
-  if (also) other.emplace(impl_->placed(*also, {}));
+  const std::optional<FloorRect> other =
+      also ? std::optional<FloorRect>(FloorRect::make(also->pose, also->sx, also->sy))
+           : std::nullopt;
   for (const PrismPart& part : a.parts) {
-    fcl::CollisionObjectd o = impl_->placed(part, frame);
-    CollideData data;
-    impl_->manager.collide(&o, &data, collideCallback);
-    if (data.hit) return true;
-    if (other && collideCallback(&o, &*other, &data)) return true;
+    const FloorRect r = FloorRect::make(compose(frame, part.pose), part.sx, part.sy);
+    for (const FloorRect& o : impl_->rects) {
+      if (r.maxX < o.minX || o.maxX < r.minX || r.maxY < o.minY || o.maxY < r.minY) continue;
+      if (rectsOverlap(r, o)) return true;
+    }
+    if (other && rectsOverlap(r, *other)) return true;
+    if (impl_->hasMeshes) {
+      fcl::CollisionObjectd o = impl_->placed(part, frame);
+      CollideData data;
+      impl_->meshes.collide(&o, &data, collideCallback);
+      if (data.hit) return true;
+    }
   }
   return false;
 }
@@ -162,17 +184,31 @@ bool CollisionWorld::collides(const Assembly& a, const Pose2& frame, const Prism
 double CollisionWorld::distance(const Assembly& a, const Pose2& frame,
                                 const PrismPart* also) const {
   ++counters_.distance;
-  std::optional<fcl::CollisionObjectd> other;
-  if (also) other.emplace(impl_->placed(*also, {}));
-  DistanceData data;
+  const std::optional<FloorRect> other =
+      also ? std::optional<FloorRect>(FloorRect::make(also->pose, also->sx, also->sy))
+           : std::nullopt;
+  double best = std::numeric_limits<double>::infinity();
   for (const PrismPart& part : a.parts) {
-    fcl::CollisionObjectd o = impl_->placed(part, frame);
-    double dist = data.best;
-    impl_->manager.distance(&o, &data, distanceCallback);
-    if (other) distanceCallback(&o, &*other, &data, dist);
-    if (data.best <= 0.0) return 0.0;
+    const FloorRect r = FloorRect::make(compose(frame, part.pose), part.sx, part.sy);
+    for (const FloorRect& o : impl_->rects) {
+      // The gap between bounding boxes is a lower bound: skip what cannot beat the best.
+      const double gx = std::max({o.minX - r.maxX, r.minX - o.maxX, 0.0});
+      const double gy = std::max({o.minY - r.maxY, r.minY - o.maxY, 0.0});
+      if (gx * gx + gy * gy >= best * best) continue;
+      best = std::min(best, rectDistance(r, o));
+      if (best <= 0.0) return 0.0;
+    }
+    if (other) best = std::min(best, rectDistance(r, *other));
+    if (impl_->hasMeshes) {
+      fcl::CollisionObjectd o = impl_->placed(part, frame);
+      DistanceData data;
+      data.best = best;
+      impl_->meshes.distance(&o, &data, distanceCallback);
+      best = std::min(best, data.best);
+    }
+    if (best <= 0.0) return 0.0;
   }
-  return data.best;
+  return best;
 }
 
 std::vector<std::string> CollisionWorld::obstaclesHit(const Assembly& a, const Pose2& frame) const {
@@ -189,6 +225,35 @@ std::vector<std::string> CollisionWorld::obstaclesHit(const Assembly& a, const P
     }
   }
   return names;
+}
+
+std::string CollisionWorld::nearestObstacle(const Assembly& a, const Pose2& frame,
+                                            const PrismPart* also) const {
+  std::string name;
+  double best = std::numeric_limits<double>::infinity();
+  for (const PrismPart& part : a.parts) {
+    fcl::CollisionObjectd o = impl_->placed(part, frame);
+    for (const StaticObject& s : impl_->obstacles) {
+      DistanceData data;
+      double dist = 0.0;
+      distanceCallback(&o, s.object.get(), &data, dist);
+      if (data.best < best) {
+        best = data.best;
+        name = s.name;
+      }
+    }
+    if (also) {
+      fcl::CollisionObjectd box = impl_->placed(*also, {});
+      DistanceData data;
+      double dist = 0.0;
+      distanceCallback(&o, &box, &data, dist);
+      if (data.best < best) {
+        best = data.best;
+        name = "the box";
+      }
+    }
+  }
+  return name;
 }
 
 }  // namespace pivot

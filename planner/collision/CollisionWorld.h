@@ -38,6 +38,10 @@ class CollisionWorld {
   /// Names of the obstacles `a` at `frame` touches, in scene order ("bounds" last).
   std::vector<std::string> obstaclesHit(const Assembly& a, const Pose2& frame) const;
 
+  /// Name of the obstacle nearest to `a` at `frame` ("the box" for `also`), for messages.
+  std::string nearestObstacle(const Assembly& a, const Pose2& frame,
+                              const PrismPart* also = nullptr) const;
+
   const QueryCounters& counters() const { return counters_; }
   void resetCounters() { counters_ = {}; }
 

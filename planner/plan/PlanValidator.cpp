@@ -111,10 +111,14 @@ class Checker {
     piece.delta = {to.x - from.x, to.y - from.y, wrapAngle(to.yaw - from.yaw)};
     piece.length = std::hypot(piece.delta.x, piece.delta.y) + std::abs(piece.delta.yaw);
     path.append(piece);
-    if (!motion_.validate(a, path, also))
+    double contact = 0.0;
+    if (!motion_.validate(a, path, also, &contact)) {
+      const std::string name = world_.nearestObstacle(a, path.at(contact), also);
       fail(seg, k,
-           std::string(what) + " comes closer than " + num(tol_.clearance_m) +
-               " m to an obstacle between this sample and the previous one");
+           std::string(what) + " comes closer than " + num(2.0 * tol_.clearance_m) + " m to " +
+               (name == "the box" ? name : "'" + name + "'") +
+               " between this sample and the previous one");
+    }
   }
 
   void checkTransfer(int seg, const PlanSegment& s) {

@@ -1,7 +1,9 @@
 #include "regrasp/MultiplexedRoadmaps.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
 #include <queue>
 
 namespace pivot {
@@ -9,12 +11,13 @@ namespace pivot {
 MultiplexedRoadmaps::MultiplexedRoadmaps(const Scene& scene, const CollisionWorld& world,
                                          const MotionValidator& validator,
                                          const ReedsSheppSteering& steering,
-                                         const WalkRoadmap& walks, const RegraspSettings& settings,
-                                         Trace* trace)
+                                         const WalkingSteering& walking, const WalkRoadmap& walks,
+                                         const RegraspSettings& settings, Trace* trace)
     : scene_(&scene),
       world_(&world),
       validator_(&validator),
       steering_(&steering),
+      walking_(&walking),
       walks_(&walks),
       settings_(&settings),
       trace_(trace) {
@@ -73,6 +76,41 @@ void MultiplexedRoadmaps::connectInGrasp(int g, int node) {
   }
 }
 
+std::optional<PlanarPath> MultiplexedRoadmaps::walkAround(const Pose2& q, int from, int to,
+                                                          const PrismPart& box) const {
+  // Step back from the box to a ring where the robot can turn on the spot, walk round the ring
+  // facing the box in steps of at most an eighth of a turn, and step in to the other grasp.
+  const Pose2& a = scene_->grasps[static_cast<std::size_t>(from)];
+  const Pose2& b = scene_->grasps[static_cast<std::size_t>(to)];
+  const double boxRadius = std::hypot(scene_->object_sx, scene_->object_sy) / 2.0;
+  const double robotRadius = std::hypot(scene_->robot.depth, scene_->robot.width) / 2.0;
+  const double ring =
+      std::max({std::hypot(a.x, a.y), std::hypot(b.x, b.y), boxRadius + robotRadius}) + 0.05;
+  const double start = std::atan2(a.y, a.x), end = std::atan2(b.y, b.x);
+  const double sweep = wrapAngle(end - start);
+  const Assembly walker = walkingAssembly(*scene_);
+  for (double direction : {1.0, -1.0}) {
+    // The short way round first, then the long way.
+    const double turn =
+        direction > 0 ? sweep
+                      : (sweep > 0 ? sweep - 2 * std::numbers::pi : sweep + 2 * std::numbers::pi);
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(std::abs(turn) / (std::numbers::pi / 4) - 1e-9)));
+    std::vector<Pose2> waypoints{compose(q, a)};
+    for (int k = 0; k <= steps; ++k) {
+      const double phi = start + turn * k / steps;
+      waypoints.push_back(compose(
+          q, {ring * std::cos(phi), ring * std::sin(phi), wrapAngle(phi + std::numbers::pi)}));
+    }
+    waypoints.push_back(compose(q, b));
+    PlanarPath walk(waypoints.front(), walking_->settings().turning_radius);
+    for (std::size_t k = 1; k < waypoints.size(); ++k)
+      walk.appendPath(walking_->linearPath(waypoints[k - 1], waypoints[k]));
+    if (validator_->validate(walker, walk, &box)) return walk;
+  }
+  return std::nullopt;
+}
+
 std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind kind) {
   std::vector<int> free;
   std::vector<GraspNode> added;
@@ -95,18 +133,24 @@ std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind k
     free.push_back(g);
     added.push_back({g, node});
   }
-  // Regrasp links between the free grasps at q; a link between nodes already connected
-  // elsewhere is skipped, since walks are the costliest checks.
+  // Regrasp links between the free grasps at q. A short walk round the box is always worth its
+  // few checks; the walking roadmap's longer walks (the costliest queries) only join nodes not
+  // yet connected some other way.
   const PrismPart box = objectPrismAt(*scene_, q);
+  const Assembly walker = walkingAssembly(*scene_);
   for (std::size_t i = 0; i < added.size(); ++i) {
     for (std::size_t j = i + 1; j < added.size(); ++j) {
       const int ga = globalId(added[i]), gb = globalId(added[j]);
-      if (components_.find(ga) == components_.find(gb)) continue;
       const int ra = regraspNode_[static_cast<std::size_t>(added[i].grasp)]
                                  [static_cast<std::size_t>(added[i].node)];
       const int rb = regraspNode_[static_cast<std::size_t>(added[j].grasp)]
                                  [static_cast<std::size_t>(added[j].node)];
-      auto walk = walks_->query(regrasp_.node(ra).q, regrasp_.node(rb).q, box);
+      const Pose2 from = regrasp_.node(ra).q, to = regrasp_.node(rb).q;
+      std::optional<PlanarPath> walk = walkAround(q, added[i].grasp, added[j].grasp, box);
+      if (!walk) {
+        if (components_.find(ga) == components_.find(gb)) continue;
+        walk = walks_->query(from, to, box);
+      }
       if (!walk) continue;
       const int e = regrasp_.addEdge(ra, rb, walk->length(), "walk");
       walkOfLink_.push_back(std::move(*walk));

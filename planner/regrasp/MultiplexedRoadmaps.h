@@ -13,6 +13,7 @@
 #include "roadmap/Roadmap.h"
 #include "scene/Scene.h"
 #include "steering/ReedsShepp.h"
+#include "steering/WalkingSteering.h"
 #include "trace/Trace.h"
 
 namespace pivot {
@@ -39,7 +40,8 @@ class MultiplexedRoadmaps {
  public:
   MultiplexedRoadmaps(const Scene& scene, const CollisionWorld& world,
                       const MotionValidator& validator, const ReedsSheppSteering& steering,
-                      const WalkRoadmap& walks, const RegraspSettings& settings, Trace* trace);
+                      const WalkingSteering& walking, const WalkRoadmap& walks,
+                      const RegraspSettings& settings, Trace* trace);
 
   /// PlanWithObjectConfig without the search: for every grasp whose robot is free with the box
   /// at q, adds a node to that grasp's roadmap and links it to its neighbours, then links the
@@ -66,12 +68,16 @@ class MultiplexedRoadmaps {
 
  private:
   int globalId(const GraspNode& n) const;
+  /// A short walk round the box at q from one grasp to another, if it is free.
+  std::optional<PlanarPath> walkAround(const Pose2& q, int from, int to,
+                                       const PrismPart& box) const;
   void connectInGrasp(int g, int node);
 
   const Scene* scene_;
   const CollisionWorld* world_;
   const MotionValidator* validator_;
   const ReedsSheppSteering* steering_;
+  const WalkingSteering* walking_;
   const WalkRoadmap* walks_;
   const RegraspSettings* settings_;
   Trace* trace_;

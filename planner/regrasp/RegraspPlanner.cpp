@@ -41,8 +41,8 @@ RegraspPlanner::RegraspPlanner(const Scene& scene, const RegraspSettings& settin
   walk_ = std::make_unique<WalkRoadmap>(scene, *world_, *validator_, walking_, settings_.walk);
   prm_ =
       std::make_unique<VisibilityPrm>(scene, *world_, *validator_, steering_, settings_, &trace_);
-  roadmaps_ = std::make_unique<MultiplexedRoadmaps>(scene, *world_, *validator_, steering_, *walk_,
-                                                    settings_, &trace_);
+  roadmaps_ = std::make_unique<MultiplexedRoadmaps>(scene, *world_, *validator_, steering_,
+                                                    walking_, *walk_, settings_, &trace_);
   diffusionStep_ = settings_.diffusion_step;
   plan_.scene = scene.name;
   plan_.seed = settings.seed;
@@ -184,14 +184,16 @@ bool RegraspPlanner::step() {
         for (int id : prm_->criticalNodes()) seedOrder_.push_back(id);
         for (int id = 0; id < prm_->roadmap().nodeCount(); ++id)
           if (prm_->roadmap().node(id).kind != NodeKind::Critical) seedOrder_.push_back(id);
-        trySolve();
-        return !finished_;
+        return true;
       }
       if (seedNext_ < seedOrder_.size()) {
         seedObjectNode(seedOrder_[seedNext_++]);
-        trySolve();
-        return !finished_;
+        return true;
       }
+      // Search once every object node is in: the first connection found while seeding tends
+      // to take more regrasps than the whole roadmap needs.
+      trySolve();
+      if (finished_) return false;
       if (settings_.method == PlannerMethod::PrmOnly) {
         finish(PlanStatus::Failed,
                "no path through the roadmaps built from the object roadmap (prm-only runs no "

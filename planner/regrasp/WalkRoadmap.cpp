@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <queue>
 #include <utility>
 
@@ -32,8 +33,13 @@ double pointRectDistance(double x, double y, const Pose2& c, double hx, double h
   return std::hypot(dx, dy);
 }
 
-// The search's nodes are the roadmap's, then these four, placed after them.
-enum Virtual : int { kStart, kStartOut, kGoalIn, kGoal, kVirtualCount };
+// One of a query's own nodes: an end, or a pose one straight step from it.
+struct End {
+  Pose2 q;
+  bool goalSide = false;  // b or a pose next to b
+  int step = -1;          // the fixed step between it and its end, in the query's paths
+  std::vector<int> near;  // roadmap nodes it may join
+};
 
 // How the search reached a node.
 enum class Link : std::uint8_t {
@@ -128,9 +134,9 @@ std::vector<int> WalkRoadmap::nearest(const Pose2& q, int count, int exclude) co
   return out;
 }
 
-std::optional<Pose2> WalkRoadmap::rayToRoom(const Pose2& q, double sign,
+std::optional<Pose2> WalkRoadmap::rayToRoom(const Pose2& q, double angle,
                                             const PrismPart* box) const {
-  const double c = sign * std::cos(q.yaw), s = sign * std::sin(q.yaw);
+  const double c = std::cos(q.yaw + angle), s = std::sin(q.yaw + angle);
   // Shorter than linear_max, so the walking steering joins q and the pose by this very line.
   const int steps = static_cast<int>(std::ceil(steering_->settings().linear_max / kRayStep)) - 1;
   for (int i = 1; i <= steps; ++i) {
@@ -142,6 +148,15 @@ std::optional<Pose2> WalkRoadmap::rayToRoom(const Pose2& q, double sign,
     if (d >= room_) return p;
   }
   return std::nullopt;
+}
+
+std::vector<Pose2> WalkRoadmap::roomBeside(const Pose2& q, const PrismPart& box) const {
+  // Backward first: a grasp pose faces the box. Only when that is blocked, sideways.
+  if (std::optional<Pose2> back = rayToRoom(q, std::numbers::pi, &box)) return {*back};
+  std::vector<Pose2> out;
+  for (const double side : {std::numbers::pi / 2.0, -std::numbers::pi / 2.0})
+    if (std::optional<Pose2> p = rayToRoom(q, side, &box)) out.push_back(*p);
+  return out;
 }
 
 WalkRoadmap::DirectedPath WalkRoadmap::directed(PlanarPath path) const {
@@ -208,8 +223,8 @@ bool WalkRoadmap::grow(Rng& rng, Trace* trace) {
   // Queued poses queue nothing, so this never runs away along a corridor.
   if (!queued && settings_.narrow_clearance > 0.0 &&
       world_->distance(walker_, *q) < settings_.narrow_clearance) {
-    for (const double sign : {1.0, -1.0})
-      if (std::optional<Pose2> p = rayToRoom(*q, sign, nullptr)) pending_.push_back(*p);
+    for (const double angle : {0.0, std::numbers::pi})
+      if (std::optional<Pose2> p = rayToRoom(*q, angle, nullptr)) pending_.push_back(*p);
   }
   return true;
 }
@@ -233,61 +248,58 @@ std::optional<PlanarPath> WalkRoadmap::query(const Pose2& a, const Pose2& b,
   if (clearA < blocked || clearB < blocked) return std::nullopt;
   if (std::optional<PlanarPath> direct = walk(a, b, &box, false)) return direct;
 
-  // Paths made for this query; the two straight steps at the ends come first.
-  std::vector<PlanarPath> local;
-  std::array<std::optional<Pose2>, kVirtualCount> pose{a, std::nullopt, std::nullopt, b};
-  std::array<int, kVirtualCount> step{-1, -1, -1, -1};  // index in `local` of the fixed step
-  // Grasp poses face the box closely: step back out of a, and into b, where there is room.
-  if (clearA < room_) {
-    if (std::optional<Pose2> out = rayToRoom(a, -1.0, &box)) {
-      if (std::optional<PlanarPath> p = walk(a, *out, &box, false)) {
-        pose[kStartOut] = out;
-        step[kStartOut] = static_cast<int>(local.size());
-        local.push_back(std::move(*p));
-      }
+  // The search's own nodes, after the roadmap's: a, the poses one straight step from a where
+  // the robot has room to turn, the same poses for b, then b. Grasp poses face the box
+  // closely, and rotating there sweeps the footprint's corners into it.
+  std::vector<PlanarPath> local;  // paths made for this query
+  std::vector<End> ends{{a, false, -1, {}}};
+  const auto addSteps = [&](const Pose2& q, double clearance, bool goalSide) {
+    if (clearance >= room_) return;
+    for (const Pose2& r : roomBeside(q, box)) {
+      std::optional<PlanarPath> p = goalSide ? walk(r, q, &box, false) : walk(q, r, &box, false);
+      if (!p) continue;
+      ends.push_back({r, goalSide, static_cast<int>(local.size()), {}});
+      local.push_back(std::move(*p));
     }
-  }
-  if (clearB < room_) {
-    if (std::optional<Pose2> in = rayToRoom(b, -1.0, &box)) {
-      if (std::optional<PlanarPath> p = walk(*in, b, &box, false)) {
-        pose[kGoalIn] = in;
-        step[kGoalIn] = static_cast<int>(local.size());
-        local.push_back(std::move(*p));
-      }
-    }
-  }
+  };
+  addSteps(a, clearA, false);
+  addSteps(b, clearB, true);
+  ends.push_back({b, true, -1, {}});
+  const int endCount = static_cast<int>(ends.size());
 
-  std::array<std::vector<int>, kVirtualCount> near;
-  for (int k = 0; k < kVirtualCount; ++k)
-    if (pose[k]) near[k] = nearest(*pose[k], settings_.query_neighbors, -1);
   // The box only ever removes connections: ends in components that do not meet cannot join.
-  std::vector<int> startSide = near[kStart], goalSide = near[kGoal];
-  startSide.insert(startSide.end(), near[kStartOut].begin(), near[kStartOut].end());
-  goalSide.insert(goalSide.end(), near[kGoalIn].begin(), near[kGoalIn].end());
+  std::vector<int> startSide, goalSide;
+  for (End& end : ends) {
+    end.near = nearest(end.q, settings_.query_neighbors, -1);
+    std::vector<int>& side = end.goalSide ? goalSide : startSide;
+    side.insert(side.end(), end.near.begin(), end.near.end());
+  }
   const auto meets = [&](int m, const std::vector<int>& others) {
     return std::any_of(others.begin(), others.end(),
                        [&](int o) { return roadmap_.sameComponent(m, o); });
   };
-  bool any = false;
-  for (int k = 0; k < kVirtualCount; ++k) {
-    const std::vector<int>& others = k < kGoalIn ? goalSide : startSide;
-    std::erase_if(near[k], [&](int m) { return !meets(m, others); });
-    any = any || (k >= kGoalIn && !near[k].empty());
+  bool joinable = endCount > 2;  // the steps may join each other directly
+  for (End& end : ends) {
+    std::erase_if(end.near, [&](int m) { return !meets(m, end.goalSide ? startSide : goalSide); });
+    joinable = joinable || !end.near.empty();
   }
-  const bool jumps = pose[kStartOut] || pose[kGoalIn];
-  if (!any && !jumps) return std::nullopt;
+  if (!joinable) return std::nullopt;
 
   // Lazy A*: links are checked against the box when popped, not when pushed, so only the
   // links the search actually walks are validated. Far edges are trusted as built.
   const int n = roadmap_.nodeCount();
-  const auto size = static_cast<std::size_t>(n + kVirtualCount);
+  const int start = n, goal = n + endCount - 1;
+  const auto size = static_cast<std::size_t>(n + endCount);
   const auto at = [&](int v) -> const Pose2& {
-    return v < n ? roadmap_.node(v).q : *pose[static_cast<std::size_t>(v - n)];
+    return v < n ? roadmap_.node(v).q : ends[static_cast<std::size_t>(v - n)].q;
   };
-  // Per roadmap node: bit k set when it is among the candidates to join goal-side node k.
+  // Per roadmap node: bit k set when it is a candidate to join goal-side end k (k < 8: at most
+  // a, two steps, two steps, b).
   std::vector<std::uint8_t> joins(static_cast<std::size_t>(n), 0);
-  for (const int k : {kGoalIn, kGoal})
-    for (const int m : near[k]) joins[static_cast<std::size_t>(m)] |= std::uint8_t(1u << k);
+  for (int k = 0; k < endCount; ++k)
+    if (ends[static_cast<std::size_t>(k)].goalSide)
+      for (const int m : ends[static_cast<std::size_t>(k)].near)
+        joins[static_cast<std::size_t>(m)] |= static_cast<std::uint8_t>(1u << k);
   std::vector<char> closed(size, 0);
   std::vector<double> best(size, kInfinity);  // best g of links known free
   std::vector<Parent> parent(size);
@@ -306,7 +318,7 @@ std::optional<PlanarPath> WalkRoadmap::query(const Pose2& a, const Pose2& b,
   const auto pushLocal = [&](double g, int from, int to) {
     push({0.0, g + steering_->distance(at(from), at(to)), to, from, Link::Local, -1, false, 0});
   };
-  push({0.0, 0.0, n + kStart, -1, Link::None, -1, true, 0});
+  push({0.0, 0.0, start, -1, Link::None, -1, true, 0});
 
   bool found = false;
   while (!open.empty()) {
@@ -331,27 +343,27 @@ std::optional<PlanarPath> WalkRoadmap::query(const Pose2& a, const Pose2& b,
     }
     closed[v] = 1;
     parent[v] = {e.parent, e.link, e.index};
-    if (e.node == n + kGoal) {
+    if (e.node == goal) {
       found = true;
       break;
     }
     if (e.node >= n) {
-      const int k = e.node - n;
-      for (const int m : near[static_cast<std::size_t>(k)]) pushLocal(e.g, e.node, m);
-      if (k == kStart && pose[kStartOut]) {
-        const int i = step[kStartOut];
-        push({0.0, e.g + local[static_cast<std::size_t>(i)].length(), n + kStartOut, e.node,
-              Link::Local, i, true, 0});
+      const End& end = ends[static_cast<std::size_t>(e.node - n)];
+      const auto pushStep = [&](int to, int i) {
+        push({0.0, e.g + local[static_cast<std::size_t>(i)].length(), to, e.node, Link::Local, i,
+              true, 0});
+      };
+      if (end.goalSide) {  // a pose next to b: its step into b
+        pushStep(goal, end.step);
+        continue;
       }
-      if (k == kGoalIn) {
-        const int i = step[kGoalIn];
-        push({0.0, e.g + local[static_cast<std::size_t>(i)].length(), n + kGoal, e.node,
-              Link::Local, i, true, 0});
-      }
-      // Straight across between the ends' extra poses (a to b itself was tried first).
-      if (k == kStart || k == kStartOut) {
-        if (pose[kGoalIn]) pushLocal(e.g, e.node, n + kGoalIn);
-        if (k == kStartOut) pushLocal(e.g, e.node, n + kGoal);
+      for (const int m : end.near) pushLocal(e.g, e.node, m);
+      for (int k = 1; k < endCount; ++k) {
+        const End& other = ends[static_cast<std::size_t>(k)];
+        if (other.goalSide && !(e.node == start && n + k == goal))
+          pushLocal(e.g, e.node, n + k);  // straight across; a to b itself was tried first
+        else if (!other.goalSide && e.node == start)
+          pushStep(n + k, other.step);
       }
       continue;
     }
@@ -366,14 +378,14 @@ std::optional<PlanarPath> WalkRoadmap::query(const Pose2& a, const Pose2& b,
       if (closed[static_cast<std::size_t>(w)] || !(g < best[static_cast<std::size_t>(w)])) continue;
       push({0.0, g, w, e.node, Link::Edge, 2 * id + dir, !mayTouch(d, box), 0});
     }
-    for (const int k : {kGoalIn, kGoal})
+    for (int k = 0; k < endCount; ++k)
       if (joins[v] & (1u << k)) pushLocal(e.g, e.node, n + k);
   }
   if (!found) return std::nullopt;
 
   // Back from the goal, then forward: every piece is a path validated above.
   std::vector<const PlanarPath*> pieces;
-  for (int v = n + kGoal; v != n + kStart;) {
+  for (int v = goal; v != start;) {
     const Parent& p = parent[static_cast<std::size_t>(v)];
     if (p.link == Link::Edge)
       pieces.push_back(

@@ -60,7 +60,8 @@ class WalkRoadmap {
   /// A collision-free walk from a to b with the box standing at `box`, or nothing. Tries the
   /// direct walking steering first, then goes through the roadmap. The ends are usually grasp
   /// poses facing the box: besides joining them to their nearest nodes, the search may step
-  /// straight back from a (and into b) to where the robot has room to turn.
+  /// straight back (or, if that is blocked, sideways) from a, and into b, to where the robot
+  /// has room to turn.
   std::optional<PlanarPath> query(const Pose2& a, const Pose2& b, const PrismPart& box) const;
 
   const Roadmap& roadmap() const { return roadmap_; }
@@ -88,10 +89,13 @@ class WalkRoadmap {
   bool certainlyBlocked(const PlanarPath& path, const PrismPart* box) const;
   // Up to `count` nodes within connect_radius of q, nearest first (ties by index).
   std::vector<int> nearest(const Pose2& q, int count, int exclude) const;
-  // Straight from q along its heading (sign +1) or against it (-1), the first pose with room_
-  // clearance (the obstacles and `box`), before anything blocks the way or linear_max is
-  // reached; nothing otherwise.
-  std::optional<Pose2> rayToRoom(const Pose2& q, double sign, const PrismPart* box) const;
+  // Straight from q in direction `angle` from its heading (its yaw kept), the first pose with
+  // room_ clearance from the obstacles (and `box`), before anything blocks the way or
+  // linear_max is reached; nothing otherwise.
+  std::optional<Pose2> rayToRoom(const Pose2& q, double angle, const PrismPart* box) const;
+  // Poses one straight step from a query's end where the robot can turn: behind it, or else
+  // to its sides.
+  std::vector<Pose2> roomBeside(const Pose2& q, const PrismPart& box) const;
   DirectedPath directed(PlanarPath path) const;
   // False when the robot along `d` certainly stays clear of the box: no check needed.
   bool mayTouch(const DirectedPath& d, const PrismPart& box) const;

@@ -166,7 +166,7 @@ TEST_F(PlanValidatorTest, RejectsLeavingTheBounds) {
   const PlanReport r = validatePlan(scene, small, plan);
   ASSERT_FALSE(r.valid());
   EXPECT_EQ(r.violation->segment, 1);
-  EXPECT_NE(r.violation->what.find("collides with 'bounds'"), std::string::npos)
+  EXPECT_NE(r.violation->what.find("'bounds'"), std::string::npos)
       << r.violation->what;
 }
 

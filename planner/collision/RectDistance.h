@@ -1,0 +1,26 @@
+#pragma once
+
+#include <array>
+
+#include "geometry/Pose2.h"
+
+namespace pivot {
+
+/// A rectangle of the floor: centre, heading and half sizes, with its corners and axes cached.
+struct FloorRect {
+  Pose2 pose;
+  double hx = 0.0, hy = 0.0;
+  std::array<double, 8> corners{};  ///< x0 y0 x1 y1 ... counter-clockwise
+  double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
+
+  static FloorRect make(const Pose2& pose, double sx, double sy);
+};
+
+/// Exact distance between two rectangles; 0 when they touch or overlap. Prisms that stand on
+/// the floor always overlap in height, so this is also the distance between the prisms.
+double rectDistance(const FloorRect& a, const FloorRect& b);
+
+/// True when the rectangles overlap or touch (separating axes).
+bool rectsOverlap(const FloorRect& a, const FloorRect& b);
+
+}  // namespace pivot
