@@ -3,6 +3,7 @@ add_executable(pivot
   SceneLoading.cpp
   SceneSummary.cpp
   PlannerOptions.cpp
+  commands/BenchCommand.cpp
   commands/CheckCommand.cpp
   commands/DemoCommand.cpp
   commands/PlanCommand.cpp

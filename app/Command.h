@@ -18,6 +18,7 @@ enum ExitCode : int {
 using CommandRun = std::function<int()>;
 using AddCommand = void (*)(CLI::App& app, CommandRun& run);
 
+void addBenchCommand(CLI::App& app, CommandRun& run);
 void addCheckCommand(CLI::App& app, CommandRun& run);
 void addDemoCommand(CLI::App& app, CommandRun& run);
 void addPlanCommand(CLI::App& app, CommandRun& run);

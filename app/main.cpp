@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   CommandRun run;
-  for (AddCommand add :
-       {addDemoCommand, addCheckCommand, addPlanCommand, addSteerCommand, addValidateCommand})
+  for (AddCommand add : {addDemoCommand, addCheckCommand, addPlanCommand, addBenchCommand,
+                         addSteerCommand, addValidateCommand})
     add(app, run);
 
   try {

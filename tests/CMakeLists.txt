@@ -16,6 +16,7 @@ add_executable(pivot_unit_tests
   unit/RectDistanceTest.cpp
   unit/MotionValidatorTest.cpp
   unit/PlanValidatorTest.cpp
+  unit/RegraspPlannerTest.cpp
   unit/TraceTest.cpp
   unit/WalkRoadmapTest.cpp
 )

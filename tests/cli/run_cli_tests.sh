@@ -35,7 +35,7 @@ contains() {  # contains DESCRIPTION HAYSTACK NEEDLE
 cd "$src"
 
 expect 0 "help" -- "$pivot" --help
-for sub in demo check steer validate; do contains "help lists $sub" "$out" "$sub"; done
+for sub in demo check plan bench steer validate; do contains "help lists $sub" "$out" "$sub"; done
 expect 2 "no subcommand" -- "$pivot"
 expect 2 "unknown subcommand" -- "$pivot" frobnicate
 
@@ -77,6 +77,36 @@ head -c 300 tests/data/corridor_plan.json >"$tmp/truncated.json"
 expect 2 "validate truncated plan" -- "$pivot" validate tests/data/corridor.json "$tmp/truncated.json"
 contains "validate truncated message" "$err" "$tmp/truncated.json:"
 contains "validate truncated message" "$err" "malformed JSON"
+
+# pivot plan: exit codes, files, reproducibility.
+expect 0 "plan open room" -- "$pivot" plan scenes/open_room.json --seed 2 --out "$tmp/open.plan.json" --trace "$tmp/open.trace.json" --quiet
+contains "plan summary" "$out" "open_room: solved with 0 regrasps"
+expect 0 "validate the planned open room" -- "$pivot" validate scenes/open_room.json "$tmp/open.plan.json"
+contains "trace format" "$(head -c 200 "$tmp/open.trace.json")" '"format": "pivot-trace/1"'
+expect 0 "plan again" -- "$pivot" plan scenes/open_room.json --seed 2 --out "$tmp/a.json" --trace "$tmp/a.trace" --quiet --no-timings
+expect 0 "plan once more" -- "$pivot" plan scenes/open_room.json --seed 2 --out "$tmp/b.json" --trace "$tmp/b.trace" --quiet --no-timings
+cmp -s "$tmp/a.json" "$tmp/b.json" || fail "same seed, different plan files"
+cmp -s "$tmp/a.trace" "$tmp/b.trace" || fail "same seed, different trace files"
+cmp -s "$tmp/a.trace" "$tmp/open.trace.json" || fail "--no-timings changed the trace"
+expect 1 "plan unreachable" -- "$pivot" plan scenes/unreachable.json --out "$tmp/u.json" --quiet
+contains "unreachable reason" "$out" "failed: unreachable: the box cannot get from start to goal"
+contains "unreachable plan file" "$(cat "$tmp/u.json")" '"status": "failed"'
+expect 1 "validate a failed plan" -- "$pivot" validate scenes/unreachable.json "$tmp/u.json"
+expect 2 "plan bad scene" -- "$pivot" plan "$tmp/bad.json" --quiet
+contains "plan bad scene message" "$err" "object.size[1]: must be > 0"
+expect 2 "plan unknown method" -- "$pivot" plan scenes/open_room.json --planner astar
+expect 2 "plan unwritable output" -- "$pivot" plan scenes/open_room.json --out "$tmp/no/such/dir/p.json" --quiet
+contains "unwritable message" "$err" "cannot write"
+expect 0 "plan prm-only" -- "$pivot" plan scenes/open_room.json --planner prm-only --out "$tmp/prm.json" --quiet
+
+# pivot bench: summary, JSON and OMPL's log format.
+expect 0 "bench" -- "$pivot" bench scenes/open_room.json scenes/unreachable.json --runs 2 --threads 2 --json "$tmp/bench.json" --ompl-log "$tmp/bench.log"
+contains "bench solved" "$out" "solved    2/2"
+contains "bench unreachable" "$out" "solved    0/2"
+contains "bench json" "$(cat "$tmp/bench.json")" '"format": "pivot-bench/1"'
+contains "ompl log header" "$(head -n 2 "$tmp/bench.log")" "Experiment pivot"
+contains "ompl log planners" "$(cat "$tmp/bench.log")" "2 planners"
+[ "$(grep -c '^\.$' "$tmp/bench.log")" = 2 ] || fail "ompl log: one '.' line per planner"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"

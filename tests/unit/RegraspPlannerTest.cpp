@@ -1,0 +1,130 @@
+// The whole planner on the reference scenes: solved plans are valid, regrasps happen where the
+// scene needs them, runs are reproducible, and the trace rebuilds the planner's roadmaps.
+#include <gtest/gtest.h>
+
+#include "TestFiles.h"
+#include "optimize/PlanningRun.h"
+#include "plan/PlanJson.h"
+#include "plan/PlanValidator.h"
+#include "scene/SceneJson.h"
+#include "trace/TraceJson.h"
+#include "trace/TraceReplay.h"
+
+namespace pivot {
+namespace {
+
+struct Outcome {
+  Plan plan;
+  std::string trace;
+  PlanReport report;
+};
+
+Outcome plan(const std::string& name, std::uint64_t seed,
+             PlannerMethod method = PlannerMethod::Full) {
+  const Scene scene = loadScene(test::sourceFile("scenes/" + name + ".json"));
+  RegraspSettings settings;
+  settings.seed = seed;
+  settings.method = method;
+  settings.time_limit_s = scene.planner.time_limit_s;
+  RegraspPlanner planner(scene, settings);
+  PlanningRun run = runPlanning(planner, scene, settings);
+  Outcome out;
+  out.report = validatePlan(scene, planner.world(), run.plan);
+  out.plan = std::move(run.plan);
+  out.plan.planning_time_s = 0.0;
+  out.plan.stats.erase("phase_time_s");
+  out.trace = traceToText(planner.trace(), {scene.name, seed, static_cast<int>(scene.grasps.size()),
+                                            scene.planner.turning_radius});
+  return out;
+}
+
+struct SceneCase {
+  const char* scene;
+  int min_regrasps;
+  int max_regrasps;
+};
+
+class ReferenceScenes : public ::testing::TestWithParam<std::tuple<SceneCase, int>> {};
+
+TEST_P(ReferenceScenes, SolvedPlansAreValidAndRegraspWhereNeeded) {
+  const auto [c, seed] = GetParam();
+  const Outcome out = plan(c.scene, static_cast<std::uint64_t>(seed));
+  ASSERT_EQ(out.plan.status, PlanStatus::Solved) << out.plan.message;
+  EXPECT_TRUE(out.report.valid()) << out.report.violation->describe();
+  EXPECT_GE(out.plan.regrasps(), c.min_regrasps);
+  EXPECT_LE(out.plan.regrasps(), c.max_regrasps);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ReferenceScenes,
+                         ::testing::Combine(::testing::Values(SceneCase{"open_room", 0, 0},
+                                                              SceneCase{"one_passage", 1, 100},
+                                                              SceneCase{"two_passages", 2, 100}),
+                                            ::testing::Values(1, 2, 3)),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param).scene) + "_seed" +
+                                  std::to_string(std::get<1>(info.param));
+                         });
+
+TEST(RegraspPlanner, SameSeedGivesIdenticalPlanAndTrace) {
+  const Outcome a = plan("one_passage", 5);
+  const Outcome b = plan("one_passage", 5);
+  ASSERT_EQ(a.plan.status, PlanStatus::Solved);
+  EXPECT_EQ(planToText(a.plan), planToText(b.plan));
+  EXPECT_EQ(a.trace, b.trace);
+  const Outcome c = plan("one_passage", 6);
+  EXPECT_NE(a.trace, c.trace);
+}
+
+TEST(RegraspPlanner, UnreachableGoalIsProvedAtOnce) {
+  const Outcome out = plan("unreachable", 1);
+  EXPECT_EQ(out.plan.status, PlanStatus::Failed);
+  EXPECT_EQ(out.plan.message.rfind("unreachable:", 0), 0u) << out.plan.message;
+  EXPECT_TRUE(out.plan.segments.empty());
+}
+
+TEST(RegraspPlanner, VariantsRunAndDiffusionOnlySolvesTheOpenRoom) {
+  const Outcome diffusion = plan("open_room", 1, PlannerMethod::DiffusionOnly);
+  ASSERT_EQ(diffusion.plan.status, PlanStatus::Solved) << diffusion.plan.message;
+  EXPECT_TRUE(diffusion.report.valid());
+  EXPECT_EQ(diffusion.plan.stats["method"], "diffusion-only");
+  // diffusion-only skips the visibility PRM: its object roadmap starts from start and goal.
+  EXPECT_EQ(diffusion.trace.find("\"kind\":\"guard\""), std::string::npos);
+  const Outcome prm = plan("open_room", 1, PlannerMethod::PrmOnly);
+  EXPECT_EQ(prm.plan.stats["diffusion_nodes"], 0);
+}
+
+TEST(RegraspPlanner, TraceRebuildsTheRoadmaps) {
+  const Scene scene = loadScene(test::sourceFile("scenes/one_passage.json"));
+  RegraspSettings settings;
+  settings.seed = 2;
+  RegraspPlanner planner(scene, settings);
+  runPlanning(planner, scene, settings);
+  const auto& events = planner.trace().events();
+  const RoadmapState state = replay(events, events.size(), static_cast<int>(scene.grasps.size()));
+  EXPECT_EQ(state.phase, Phase::Done);
+  EXPECT_TRUE(state.solved);
+  EXPECT_EQ(state.object.nodeCount(), planner.objectRoadmap().roadmap().nodeCount());
+  EXPECT_EQ(state.object.edgeCount(), planner.objectRoadmap().roadmap().edgeCount());
+  EXPECT_EQ(state.walk.nodeCount(), planner.walkRoadmap().roadmap().nodeCount());
+  EXPECT_EQ(state.regrasp.edgeCount(), planner.multiplexed().regraspRoadmap().edgeCount());
+  for (int g = 0; g < 4; ++g) {
+    EXPECT_EQ(state.grasps[g].nodeCount(), planner.multiplexed().graspRoadmap(g).nodeCount());
+    EXPECT_EQ(state.grasps[g].edgeCount(), planner.multiplexed().graspRoadmap(g).edgeCount());
+  }
+  // The file says the same as the events in memory.
+  const Json doc = parseJsonText(traceToText(planner.trace(), {scene.name, 2, 4, 0.5}), "t.json");
+  EXPECT_EQ(parseTrace(doc, "t.json").events.size(), events.size());
+}
+
+TEST(RegraspPlanner, OptimizationOnlyShortensAndStaysValid) {
+  const Outcome out = plan("two_passages", 3);
+  ASSERT_EQ(out.plan.status, PlanStatus::Solved);
+  const double before = out.plan.stats["unoptimized_length_m"].get<double>();
+  const double after = out.plan.stats["optimized_length_m"].get<double>();
+  EXPECT_LE(after, before);
+  EXPECT_GT(out.plan.stats["shortcuts"].get<int>(), 0);
+  EXPECT_TRUE(out.report.valid());
+}
+
+}  // namespace
+}  // namespace pivot
