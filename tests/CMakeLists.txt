@@ -17,6 +17,7 @@ add_executable(pivot_unit_tests
   unit/MotionValidatorTest.cpp
   unit/PlanValidatorTest.cpp
   unit/RegraspPlannerTest.cpp
+  unit/RoadmapTest.cpp
   unit/TraceTest.cpp
   unit/WalkRoadmapTest.cpp
 )

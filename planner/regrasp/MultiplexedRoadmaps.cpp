@@ -31,6 +31,7 @@ MultiplexedRoadmaps::MultiplexedRoadmaps(const Scene& scene, const CollisionWorl
   grasp_.resize(static_cast<std::size_t>(n));
   grids_.assign(static_cast<std::size_t>(n), PlanarGrid(1.0));
   regraspNode_.resize(static_cast<std::size_t>(n));
+  graspNodeOfObject_.resize(static_cast<std::size_t>(n));
   global_.resize(static_cast<std::size_t>(n));
 }
 
@@ -48,15 +49,29 @@ PlanarPath MultiplexedRoadmaps::transferPath(int g, int a, int b) const {
                          edgePoseForGrasp(*scene_, r.node(b).q, g));
 }
 
-void MultiplexedRoadmaps::connectInGrasp(int g, int node) {
+bool MultiplexedRoadmaps::tryEdge(int g, int node, int m) {
+  Roadmap& r = grasp_[static_cast<std::size_t>(g)];
+  const PlanarPath path = transferPath(g, node, m);
+  if (!validator_->validate(heldInEdgeFrame_[static_cast<std::size_t>(g)], path)) return false;
+  const int e = r.addEdge(node, m, path.length(), path.word());
+  components_.unite(globalId({g, node}), globalId({g, m}));
+  if (trace_) trace_->edge({RoadmapRef::Kind::Grasp, g}, e, node, m, path.word(), path.length());
+  return true;
+}
+
+void MultiplexedRoadmaps::connectInGrasp(int g, int node, const std::vector<int>& preferred) {
   Roadmap& r = grasp_[static_cast<std::size_t>(g)];
   const Pose2 q = r.node(node).q;
+  // The object roadmap's neighbours first: its edges are free for the box, often for the robot
+  // too, and they are the aligned moves through narrow places that nearest-first would miss.
+  for (int m : preferred) tryEdge(g, node, m);
   const Pose2 edge = edgePoseForGrasp(*scene_, q, g);
   std::vector<int> near;
   grids_[static_cast<std::size_t>(g)].near(q.x, q.y, settings_->grasp_radius, near);
   std::vector<std::pair<double, int>> scored;
   for (int m : near) {
     if (m == node || planarDistance(r.node(m).q, q) > settings_->grasp_radius) continue;
+    if (std::find(preferred.begin(), preferred.end(), m) != preferred.end()) continue;
     scored.push_back({steering_->distance(edge, edgePoseForGrasp(*scene_, r.node(m).q, g)), m});
   }
   std::sort(scored.begin(), scored.end());
@@ -67,12 +82,7 @@ void MultiplexedRoadmaps::connectInGrasp(int g, int node) {
     const bool same = components_.find(globalId({g, node})) == components_.find(globalId({g, m}));
     if (same && sameComponent >= 2) continue;
     ++attempts;
-    const PlanarPath path = transferPath(g, node, m);
-    if (!validator_->validate(heldInEdgeFrame_[static_cast<std::size_t>(g)], path)) continue;
-    const int e = r.addEdge(node, m, path.length(), path.word());
-    components_.unite(globalId({g, node}), globalId({g, m}));
-    if (same) ++sameComponent;
-    if (trace_) trace_->edge({RoadmapRef::Kind::Grasp, g}, e, node, m, path.word(), path.length());
+    if (tryEdge(g, node, m) && same) ++sameComponent;
   }
 }
 
@@ -111,7 +121,8 @@ std::optional<PlanarPath> MultiplexedRoadmaps::walkAround(const Pose2& q, int fr
   return std::nullopt;
 }
 
-std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind kind) {
+std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind kind, int objectId,
+                                                      const std::vector<int>& objectNeighbours) {
   std::vector<int> free;
   std::vector<GraspNode> added;
   for (int g = 0; g < graspCount(); ++g) {
@@ -129,7 +140,19 @@ std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind k
       trace_->node({RoadmapRef::Kind::Grasp, g}, node, q, kind);
       trace_->node({RoadmapRef::Kind::Regrasp, 0}, rn, robot, kind);
     }
-    connectInGrasp(g, node);
+    std::vector<int> preferred;
+    auto& byObject = graspNodeOfObject_[static_cast<std::size_t>(g)];
+    for (int o : objectNeighbours) {
+      if (o >= 0 && o < static_cast<int>(byObject.size()) &&
+          byObject[static_cast<std::size_t>(o)] >= 0)
+        preferred.push_back(byObject[static_cast<std::size_t>(o)]);
+    }
+    if (objectId >= 0) {
+      if (static_cast<int>(byObject.size()) <= objectId)
+        byObject.resize(static_cast<std::size_t>(objectId) + 1, -1);
+      byObject[static_cast<std::size_t>(objectId)] = node;
+    }
+    connectInGrasp(g, node, preferred);
     free.push_back(g);
     added.push_back({g, node});
   }
@@ -162,14 +185,18 @@ std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind k
   return free;
 }
 
-void MultiplexedRoadmaps::addStart(const Pose2& q) {
-  for (int g : addObjectConfig(q, NodeKind::Start))
+void MultiplexedRoadmaps::addStart(const Pose2& q, int objectId) {
+  for (int g : addObjectConfig(q, NodeKind::Start, objectId))
     starts_.push_back(globalId({g, grasp_[static_cast<std::size_t>(g)].nodeCount() - 1}));
 }
 
-void MultiplexedRoadmaps::addGoal(const Pose2& q) {
-  for (int g : addObjectConfig(q, NodeKind::Goal))
+void MultiplexedRoadmaps::addGoal(const Pose2& q, int objectId) {
+  for (int g : addObjectConfig(q, NodeKind::Goal, objectId))
     goals_.push_back(globalId({g, grasp_[static_cast<std::size_t>(g)].nodeCount() - 1}));
+}
+
+bool MultiplexedRoadmaps::isStart(const GraspNode& n) const {
+  return std::find(starts_.begin(), starts_.end(), globalId(n)) != starts_.end();
 }
 
 bool MultiplexedRoadmaps::connected() {

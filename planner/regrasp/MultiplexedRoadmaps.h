@@ -46,10 +46,13 @@ class MultiplexedRoadmaps {
   /// PlanWithObjectConfig without the search: for every grasp whose robot is free with the box
   /// at q, adds a node to that grasp's roadmap and links it to its neighbours, then links the
   /// free grasps at q through the regrasp roadmap. Returns the grasps that got a node.
-  std::vector<int> addObjectConfig(const Pose2& q, NodeKind kind);
+  /// `objectId` names the object roadmap node q came from (or -1); the grasp nodes of its
+  /// neighbours there, `objectNeighbours`, are tried as connections before the nearest ones.
+  std::vector<int> addObjectConfig(const Pose2& q, NodeKind kind, int objectId = -1,
+                                   const std::vector<int>& objectNeighbours = {});
   /// As addObjectConfig, and the new nodes join the start (or goal) set.
-  void addStart(const Pose2& q);
-  void addGoal(const Pose2& q);
+  void addStart(const Pose2& q, int objectId = -1);
+  void addGoal(const Pose2& q, int objectId = -1);
 
   /// True when some start node and some goal node are in one connected component.
   bool connected();
@@ -61,6 +64,15 @@ class MultiplexedRoadmaps {
   /// The robot's walk of a regrasp link between two nodes at one box pose.
   const PlanarPath* walkBetween(const GraspNode& a, const GraspNode& b) const;
 
+  /// The grasp node a regrasp roadmap node stands for.
+  const GraspNode& regraspOwner(int regraspNode) const {
+    return regraspOwner_[static_cast<std::size_t>(regraspNode)];
+  }
+  /// Connected component of a node across all roadmaps (manipulation edges and regrasp links).
+  int component(const GraspNode& n) const { return components_.find(globalId(n)); }
+  /// True when the node is in the start set.
+  bool isStart(const GraspNode& n) const;
+
   const Roadmap& graspRoadmap(int g) const { return grasp_[static_cast<std::size_t>(g)]; }
   const Roadmap& regraspRoadmap() const { return regrasp_; }
   int graspCount() const { return static_cast<int>(grasp_.size()); }
@@ -71,7 +83,8 @@ class MultiplexedRoadmaps {
   /// A short walk round the box at q from one grasp to another, if it is free.
   std::optional<PlanarPath> walkAround(const Pose2& q, int from, int to,
                                        const PrismPart& box) const;
-  void connectInGrasp(int g, int node);
+  void connectInGrasp(int g, int node, const std::vector<int>& preferred);
+  bool tryEdge(int g, int node, int m);
 
   const Scene* scene_;
   const CollisionWorld* world_;
@@ -86,13 +99,14 @@ class MultiplexedRoadmaps {
   std::vector<Assembly> robotHolding_;     ///< robot holding volume for each grasp, object frame
   std::vector<Roadmap> grasp_;             ///< nodes are box poses
   std::vector<PlanarGrid> grids_;
-  Roadmap regrasp_;                            ///< nodes are robot poses
-  std::vector<std::vector<int>> regraspNode_;  ///< [grasp][node] -> regrasp roadmap node
-  std::vector<GraspNode> regraspOwner_;        ///< regrasp node -> grasp node
-  std::vector<PlanarPath> walkOfLink_;         ///< regrasp edge -> walk from edge.a to edge.b
-  std::vector<std::vector<int>> global_;       ///< [grasp][node] -> global id
+  Roadmap regrasp_;                                  ///< nodes are robot poses
+  std::vector<std::vector<int>> regraspNode_;        ///< [grasp][node] -> regrasp roadmap node
+  std::vector<GraspNode> regraspOwner_;              ///< regrasp node -> grasp node
+  std::vector<std::vector<int>> graspNodeOfObject_;  ///< [grasp][object node] -> grasp node or -1
+  std::vector<PlanarPath> walkOfLink_;               ///< regrasp edge -> walk from edge.a to edge.b
+  std::vector<std::vector<int>> global_;             ///< [grasp][node] -> global id
   std::vector<GraspNode> globalNodes_;
-  UnionFind components_;
+  mutable UnionFind components_;
   std::vector<int> starts_, goals_;  ///< global ids
 };
 

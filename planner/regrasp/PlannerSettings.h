@@ -29,8 +29,8 @@ struct RegraspSettings {
   // Manipulation roadmaps.
   int grasp_neighbors = 8;    ///< connection attempts per new grasp roadmap node
   double grasp_radius = 2.5;  ///< planar radius of those attempts, m
-  double regrasp_cost =
-      10.0;  ///< added to a regrasp link's walking length, m: let go only when needed
+  /// Added to a regrasp link's walking length in the search, m: let go only when needed.
+  double regrasp_cost = 10.0;
 
   // Diffusion.
   int diffusion_max_nodes = 4000;

@@ -83,7 +83,14 @@ void RegraspPlanner::seedObjectNode(int id) {
   seeded_[static_cast<std::size_t>(id)] = 1;
   const RoadmapNode& node = prm_->roadmap().node(id);
   if (node.kind == NodeKind::Start || node.kind == NodeKind::Goal) return;  // multiplexed first
-  roadmaps_->addObjectConfig(node.q, node.kind);
+  std::vector<int> neighbours;
+  const Roadmap& objects = prm_->roadmap();
+  for (int e : objects.incident(id)) {
+    const RoadmapEdge& edge = objects.edge(e);
+    const int other = edge.a == id ? edge.b : edge.a;
+    if (seeded_[static_cast<std::size_t>(other)]) neighbours.push_back(other);
+  }
+  roadmaps_->addObjectConfig(node.q, node.kind, id, neighbours);
 }
 
 void RegraspPlanner::trySolve() {
@@ -167,8 +174,8 @@ bool RegraspPlanner::step() {
         return true;
       }
       enter(Phase::Visibility);
-      prm_->addNode(scene_->start, NodeKind::Start);
-      prm_->addNode(scene_->goal, NodeKind::Goal);
+      startNode_ = prm_->addNode(scene_->start, NodeKind::Start);
+      goalNode_ = prm_->addNode(scene_->goal, NodeKind::Goal);
       if (settings_.method == PlannerMethod::DiffusionOnly) enter(Phase::Seeding);
       return true;
     case Phase::Visibility:
@@ -176,8 +183,8 @@ bool RegraspPlanner::step() {
       return true;
     case Phase::Seeding: {
       if (seeded_.empty()) {
-        roadmaps_->addStart(scene_->start);
-        roadmaps_->addGoal(scene_->goal);
+        roadmaps_->addStart(scene_->start, startNode_);
+        roadmaps_->addGoal(scene_->goal, goalNode_);
         seeded_.assign(static_cast<std::size_t>(prm_->roadmap().nodeCount()), 0);
         domain_.assign(seeded_.size(), std::numeric_limits<double>::infinity());
         // Critical configurations first: they are where regrasps happen (paper IV).

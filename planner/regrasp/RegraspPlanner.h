@@ -88,7 +88,8 @@ class RegraspPlanner {
   Phase phase_ = Phase::Walk;
   bool finished_ = false;
   bool started_ = false;
-  std::vector<int> seedOrder_;  ///< object nodes still to multiplex, in order
+  int startNode_ = -1, goalNode_ = -1;  ///< in the object roadmap
+  std::vector<int> seedOrder_;          ///< object nodes still to multiplex, in order
   std::size_t seedNext_ = 0;
   std::vector<char> seeded_;    ///< per object node
   std::vector<double> domain_;  ///< per object node: dynamic-domain radius

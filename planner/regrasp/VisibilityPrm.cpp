@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace pivot {
 
@@ -112,27 +113,53 @@ std::vector<int> VisibilityPrm::nearest(const Pose2& q, double radius, std::size
   return out;
 }
 
-bool VisibilityPrm::crossPassage(const Pose2& q) {
+Pose2 VisibilityPrm::centred(const Pose2& q) const {
+  // Slide sideways (across the heading) to where the box is farthest from everything: the
+  // middle of a slot, where a straight crossing has the most room.
+  Pose2 best = q;
+  double clearance = world_->distance(box_, q);
+  for (double step = 0.04; step >= 0.005; step /= 2.0) {
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (double side : {-step, step}) {
+        const Pose2 p = compose(best, {0.0, side, 0.0});
+        const double d = world_->distance(box_, p);
+        if (d > clearance) {
+          clearance = d;
+          best = p;
+          improved = true;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+bool VisibilityPrm::crossPassage(const Pose2& sample, bool asDiffusion) {
   // A narrow place is crossed along its axis: straight through, from just outside on one side
-  // to just outside on the other. Random samples almost never line up like that.
-  for (double d : {0.9, 0.6}) {
-    const Pose2 back = compose(q, {-d, 0.0, 0.0});
-    const Pose2 ahead = compose(q, {d, 0.0, 0.0});
-    PlanarPath in, out;
-    if (!sees(back, q, &in) || !sees(q, ahead, &out)) continue;
-    const int a = addNode(back, NodeKind::Guard);
-    const int m = addNode(q, NodeKind::Connector);
-    const int b = addNode(ahead, NodeKind::Guard);
-    addEdge(a, m, in);
-    addEdge(m, b, out);
-    return true;
+  // to just outside on the other. Random samples almost never line up like that. The sample's
+  // heading follows the nearest obstacle; the passage may run along it or across it.
+  for (double turn : {0.0, std::numbers::pi / 2.0}) {
+    const Pose2 q = centred({sample.x, sample.y, wrapAngle(sample.yaw + turn)});
+    for (double d : {0.9, 0.6}) {
+      const Pose2 back = compose(q, {-d, 0.0, 0.0});
+      const Pose2 ahead = compose(q, {d, 0.0, 0.0});
+      PlanarPath in, out;
+      if (!sees(back, q, &in) || !sees(q, ahead, &out)) continue;
+      const int a = addNode(back, asDiffusion ? NodeKind::Diffusion : NodeKind::Guard);
+      const int m = addNode(q, asDiffusion ? NodeKind::Diffusion : NodeKind::Connector);
+      const int b = addNode(ahead, asDiffusion ? NodeKind::Diffusion : NodeKind::Guard);
+      addEdge(a, m, in);
+      addEdge(m, b, out);
+      return true;
+    }
   }
   return false;
 }
 
 bool VisibilityPrm::samplePassage(Rng& rng) {
   for (int i = 0; i < 20; ++i) {
-    if (auto q = sampler_.narrow(rng)) return crossPassage(*q);
+    if (auto q = sampler_.narrow(rng)) return crossPassage(*q, true);
   }
   return false;
 }
@@ -142,7 +169,7 @@ bool VisibilityPrm::step(Rng& rng) {
   std::optional<Pose2> sample;
   if (rng.uniform() < 0.5) {
     for (int i = 0; i < 20 && !sample; ++i) sample = sampler_.narrow(rng);
-    if (sample && crossPassage(*sample)) {
+    if (sample && crossPassage(*sample, false)) {
       failures_ = 0;
       return !finished();
     }

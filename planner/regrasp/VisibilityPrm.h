@@ -38,8 +38,8 @@ class VisibilityPrm {
   /// settings.visibility_stop samples in a row, or the node cap).
   bool step(Rng& rng);
   bool finished() const;
-  /// One attempt at a passage crossing (see above), outside the visibility stop rule; the
-  /// diffusion phase keeps making them. True when one went in.
+  /// One attempt at a passage crossing (see above), outside the visibility stop rule, its nodes
+  /// marked as diffusion nodes; the diffusion phase keeps making them. True when one went in.
   bool samplePassage(Rng& rng);
 
   /// Nearest nodes by Reeds-Shepp distance among those within `radius` (planar), nearest first.
@@ -53,7 +53,9 @@ class VisibilityPrm {
 
  private:
   bool sees(const Pose2& from, const Pose2& to, PlanarPath* path) const;
-  bool crossPassage(const Pose2& q);
+  /// `asDiffusion`: the nodes are diffusion nodes, not guards and a connector.
+  bool crossPassage(const Pose2& sample, bool asDiffusion);
+  Pose2 centred(const Pose2& q) const;
   void addCriticalNodes(int a, int b, const PlanarPath& path);
 
   const Scene* scene_;

@@ -19,7 +19,7 @@
 namespace pivot {
 
 struct WalkRoadmapSettings {
-  int nodes = 400;              ///< roadmap size
+  int nodes = 600;              ///< roadmap size
   int neighbors = 12;           ///< connection attempts per new node (nearest first)
   double connect_radius = 3.0;  ///< no connection is tried beyond this planar distance, m
   /// Links per new node to nodes already in its component (after the first link merged it):

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -8,8 +9,8 @@
 namespace pivot {
 
 /// Buckets node indices by floor cell, so "nodes within r of (x, y)" looks at a few cells
-/// instead of every node. Results come in a fixed order (cells row by row, then insertion), so
-/// planning stays deterministic.
+/// instead of every node. Results come in a fixed order (cells row by row, then insertion; or
+/// id order for queries wider than the occupied cells), so planning stays deterministic.
 class PlanarGrid {
  public:
   explicit PlanarGrid(double cell = 1.0) : cell_(cell) {}
@@ -21,6 +22,13 @@ class PlanarGrid {
     out.clear();
     const std::int64_t x0 = cellOf(x - r), x1 = cellOf(x + r);
     const std::int64_t y0 = cellOf(y - r), y1 = cellOf(y + r);
+    // A query wider than the occupied cells reads them all instead, in id order.
+    const double span = static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1);
+    if (span > static_cast<double>(cells_.size())) {
+      for (const auto& cell : cells_) out.insert(out.end(), cell.second.begin(), cell.second.end());
+      std::sort(out.begin(), out.end());
+      return;
+    }
     for (std::int64_t cy = y0; cy <= y1; ++cy) {
       for (std::int64_t cx = x0; cx <= x1; ++cx) {
         auto it = cells_.find(key(cx, cy));

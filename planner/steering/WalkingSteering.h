@@ -5,7 +5,7 @@
 
 namespace pivot {
 
-/// Settings of the walking steering; defaults are documented in docs/formats.md.
+/// Settings of the walking steering; defaults are documented in docs/planner.md.
 struct WalkingSettings {
   double turning_radius = 0.3;  ///< radius of the smooth forward walk, meters
   double linear_max = 1.0;      ///< moves shorter than this (meters) are linear interpolations
