@@ -44,6 +44,8 @@ struct SceneCase {
   int max_regrasps;
 };
 
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.scene; }
+
 class ReferenceScenes : public ::testing::TestWithParam<std::tuple<SceneCase, int>> {};
 
 TEST_P(ReferenceScenes, SolvedPlansAreValidAndRegraspWhereNeeded) {
