@@ -58,6 +58,11 @@ double pointSegmentSq(double px, double py, double ax, double ay, double bx, dou
 
 }  // namespace
 
+double pointRectDistance(double x, double y, const Pose2& centre, double hx, double hy) {
+  const Pose2 local = relative(centre, {x, y, 0.0});
+  return std::hypot(std::max(std::abs(local.x) - hx, 0.0), std::max(std::abs(local.y) - hy, 0.0));
+}
+
 bool rectsOverlap(const FloorRect& a, const FloorRect& b) {
   return !separatedByAxesOf(a, b) && !separatedByAxesOf(b, a);
 }

@@ -20,6 +20,9 @@ struct FloorRect {
 /// the floor always overlap in height, so this is also the distance between the prisms.
 double rectDistance(const FloorRect& a, const FloorRect& b);
 
+/// Distance from a point to a rectangle given by centre pose and half sizes; 0 inside.
+double pointRectDistance(double x, double y, const Pose2& centre, double hx, double hy);
+
 /// True when the rectangles overlap or touch (separating axes).
 bool rectsOverlap(const FloorRect& a, const FloorRect& b);
 

@@ -4,15 +4,6 @@ namespace pivot {
 
 namespace {
 
-Pose2 readPose(const JsonReader& r) {
-  r.expectArray(3);
-  return {r.at(0).number(), r.at(1).number(), r.at(2).number()};
-}
-
-Json poseJson(const Pose2& p) {
-  return Json::array({p.x, p.y, p.yaw});
-}
-
 int readGrasp(const JsonReader& r) {
   const std::int64_t g = r.integer();
   if (g < 0 || g > 1000000) r.fail("must be a grasp index >= 0, got " + describeJson(r.value()));

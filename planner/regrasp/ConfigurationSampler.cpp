@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "collision/RectDistance.h"
+
 namespace pivot {
 
 namespace {
@@ -11,14 +13,6 @@ namespace {
 // Bridge attempts per uniform attempt in sample(): bridge tests are about as cheap (at most
 // three collision checks) but succeed far less often.
 constexpr int kBridgeAttemptsPerTry = 10;
-
-// Distance from a point to a rectangle (centre pose, half sizes); 0 inside.
-double pointRectDistance(double x, double y, const Pose2& c, double hx, double hy) {
-  const Pose2 local = relative(c, {x, y, 0.0});
-  const double dx = std::max(std::abs(local.x) - hx, 0.0);
-  const double dy = std::max(std::abs(local.y) - hy, 0.0);
-  return std::hypot(dx, dy);
-}
 
 }  // namespace
 

@@ -7,6 +7,8 @@
 #include <queue>
 #include <utility>
 
+#include "collision/RectDistance.h"
+
 namespace pivot {
 
 namespace {
@@ -24,14 +26,6 @@ constexpr double kProbeStep = 0.1;
 constexpr double kRoomMargin = 0.02;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// Distance from a point to a rectangle (centre pose, half sizes); 0 inside.
-double pointRectDistance(double x, double y, const Pose2& c, double hx, double hy) {
-  const Pose2 local = relative(c, {x, y, 0.0});
-  const double dx = std::max(std::abs(local.x) - hx, 0.0);
-  const double dy = std::max(std::abs(local.y) - hy, 0.0);
-  return std::hypot(dx, dy);
-}
 
 // One of a query's own nodes: an end, or a pose one straight step from it.
 struct End {

@@ -104,6 +104,15 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& t
   }
 }
 
+Json poseJson(const Pose2& p) {
+  return Json::array({p.x, p.y, p.yaw});
+}
+
+Pose2 readPose(const JsonReader& r) {
+  r.expectArray(3);
+  return {r.at(0).number(), r.at(1).number(), r.at(2).number()};
+}
+
 std::string describeJson(const Json& value) {
   std::string s = value.dump();
   if (s.size() > 40) s = s.substr(0, 37) + "...";

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "geometry/Pose2.h"
+
 namespace pivot {
 
 /// JSON documents keep their key order, so a file saved again reads like the one loaded.
@@ -65,6 +67,11 @@ class JsonReader {
   std::string file_;
   std::string path_;
 };
+
+/// A pose written as [x, y, yaw].
+Json poseJson(const Pose2& p);
+/// Reads [x, y, yaw] with located errors.
+Pose2 readPose(const JsonReader& r);
 
 /// A JSON value shown briefly in an error message.
 std::string describeJson(const Json& value);

@@ -7,11 +7,6 @@ namespace pivot {
 
 namespace {
 
-Pose2 readPose(const JsonReader& r) {
-  r.expectArray(3);
-  return {r.at(0).number(), r.at(1).number(), r.at(2).number()};
-}
-
 // The members of `section` that the reader does not know, to be written back on save.
 Json unknownMembers(const Json& section, std::initializer_list<const char*> known) {
   Json out = Json::object();
@@ -35,10 +30,6 @@ void mergeUnknown(Json& out, const Json& extra) {
       mergeUnknown(*mine, *it);
     }
   }
-}
-
-Json poseJson(const Pose2& p) {
-  return Json::array({p.x, p.y, p.yaw});
 }
 
 std::optional<std::filesystem::path> resolveFrom(const std::filesystem::path& source,

@@ -26,18 +26,9 @@ const char* typeName(TraceEvent::Type type) {
   return "phase";
 }
 
-Json poseJson(const Pose2& p) {
-  return Json::array({p.x, p.y, p.yaw});
-}
-
 // Strings the planner did not make valid UTF-8 (optimizer text) must not abort a save.
 std::string dumpCompact(const Json& j) {
   return j.dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
-Pose2 readPose(const JsonReader& r) {
-  r.expectArray(3);
-  return {r.at(0).number(), r.at(1).number(), r.at(2).number()};
 }
 
 int readIndex(const JsonReader& r) {
