@@ -23,8 +23,13 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# GLVND: libOpenGL for GL itself, libEGL for a headless context.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(PNG REQUIRED)
 
 add_subdirectory(planner)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(PIVOT_BUILD_TESTS)

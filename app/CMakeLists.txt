@@ -7,12 +7,13 @@ add_executable(pivot
   commands/CheckCommand.cpp
   commands/DemoCommand.cpp
   commands/PlanCommand.cpp
+  commands/RenderCommand.cpp
   commands/SteerCommand.cpp
   commands/ValidateCommand.cpp
 )
 target_include_directories(pivot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pivot PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                          PIVOT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pivot PRIVATE pivot_planner CLI11::CLI11 Threads::Threads)
+target_link_libraries(pivot PRIVATE pivot_planner pivot_render CLI11::CLI11 Threads::Threads)
 # build/<preset>/pivot, where the README says it is.
 set_target_properties(pivot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
 
   CommandRun run;
   for (AddCommand add : {addDemoCommand, addCheckCommand, addPlanCommand, addBenchCommand,
-                         addSteerCommand, addValidateCommand})
+                         addSteerCommand, addValidateCommand, addRenderCommand})
     add(app, run);
 
   try {

@@ -26,6 +26,15 @@ target_compile_definitions(pivot_unit_tests PRIVATE
   PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIVOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(pivot_unit_tests DISCOVERY_TIMEOUT 60)
 
+# The headless renderer: EGL context, top view probed for its colours, PNG files.
+add_executable(pivot_render_tests
+  render/RenderTest.cpp
+)
+target_link_libraries(pivot_render_tests PRIVATE pivot_render PNG::PNG GTest::gtest_main)
+target_compile_definitions(pivot_render_tests PRIVATE
+  PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIVOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(pivot_render_tests DISCOVERY_TIMEOUT 60)
+
 # Our implementations checked against well-known reference implementations.
 add_executable(pivot_oracle_tests
   oracle/ReedsSheppOmplTest.cpp

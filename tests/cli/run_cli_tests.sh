@@ -35,7 +35,7 @@ contains() {  # contains DESCRIPTION HAYSTACK NEEDLE
 cd "$src"
 
 expect 0 "help" -- "$pivot" --help
-for sub in demo check plan bench steer validate; do contains "help lists $sub" "$out" "$sub"; done
+for sub in demo check plan bench steer validate render; do contains "help lists $sub" "$out" "$sub"; done
 expect 2 "no subcommand" -- "$pivot"
 expect 2 "unknown subcommand" -- "$pivot" frobnicate
 
@@ -107,6 +107,19 @@ contains "bench json" "$(cat "$tmp/bench.json")" '"format": "pivot-bench/1"'
 contains "ompl log header" "$(head -n 2 "$tmp/bench.log")" "Experiment pivot"
 contains "ompl log planners" "$(cat "$tmp/bench.log")" "2 planners"
 [ "$(grep -c '^\.$' "$tmp/bench.log")" = 2 ] || fail "ompl log: one '.' line per planner"
+
+# pivot render: a PNG headless (EGL on Mesa), exit 2 for bad input, 3 without an EGL display.
+expect 0 "render" -- "$pivot" render scenes/one_passage.json --size 320x240 --out "$tmp/one.png"
+[ "$(head -c 8 "$tmp/one.png" | od -An -tx1 | tr -d ' ')" = 89504e470d0a1a0a ] ||
+  fail "render: $tmp/one.png does not start with the PNG signature"
+expect 0 "render a plan" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --size 200x100 --out "$tmp/corridor.png"
+expect 2 "render size 0x10" -- "$pivot" render scenes/one_passage.json --size 0x10 --out "$tmp/zero.png"
+contains "render size message" "$err" "--size: expected WxH"
+[ ! -e "$tmp/zero.png" ] || fail "render size 0x10 wrote a file"
+expect 2 "render missing plan" -- "$pivot" render scenes/one_passage.json --plan "$tmp/none.json" --out "$tmp/x.png"
+contains "render missing plan message" "$err" "$tmp/none.json: cannot open file"
+expect 3 "render without EGL" -- env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$pivot" render scenes/one_passage.json --out "$tmp/x.png"
+contains "render without EGL message" "$err" "libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"

@@ -1,0 +1,14 @@
+# The renderer: OpenGL 3.3 core, headless through EGL. No main, no printing, no global state;
+# it uses planner/ only for the data it draws.
+add_library(pivot_render
+  EglContext.cpp
+  PngWriter.cpp
+  SceneRenderer.cpp
+  TopCamera.cpp
+  TopViewGeometry.cpp
+)
+# Included as "render/EglContext.h", so a reader sees which library a header is from.
+target_include_directories(pivot_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pivot_render
+  PUBLIC pivot_planner
+  PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG)
