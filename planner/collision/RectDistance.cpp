@@ -63,6 +63,35 @@ double pointRectDistance(double x, double y, const Pose2& centre, double hx, dou
   return std::hypot(std::max(std::abs(local.x) - hx, 0.0), std::max(std::abs(local.y) - hy, 0.0));
 }
 
+std::pair<std::array<double, 2>, std::array<double, 2>> rectClosestPoints(const FloorRect& a,
+                                                                          const FloorRect& b) {
+  double best = std::numeric_limits<double>::infinity();
+  std::array<double, 2> pa{}, pb{};
+  for (int pass = 0; pass < 2; ++pass) {
+    const FloorRect& p = pass == 0 ? a : b;
+    const FloorRect& q = pass == 0 ? b : a;
+    for (int i = 0; i < 4; ++i) {
+      const double px = p.corners[2 * i], py = p.corners[2 * i + 1];
+      for (int j = 0; j < 4; ++j) {
+        const int k = (j + 1) % 4;
+        const double ax = q.corners[2 * j], ay = q.corners[2 * j + 1];
+        const double ex = q.corners[2 * k] - ax, ey = q.corners[2 * k + 1] - ay;
+        const double len = ex * ex + ey * ey;
+        const double t =
+            len > 0.0 ? std::clamp(((px - ax) * ex + (py - ay) * ey) / len, 0.0, 1.0) : 0.0;
+        const double cx = ax + t * ex, cy = ay + t * ey;
+        const double d = (cx - px) * (cx - px) + (cy - py) * (cy - py);
+        if (d < best) {
+          best = d;
+          pa = pass == 0 ? std::array<double, 2>{px, py} : std::array<double, 2>{cx, cy};
+          pb = pass == 0 ? std::array<double, 2>{cx, cy} : std::array<double, 2>{px, py};
+        }
+      }
+    }
+  }
+  return {pa, pb};
+}
+
 bool rectsOverlap(const FloorRect& a, const FloorRect& b) {
   return !separatedByAxesOf(a, b) && !separatedByAxesOf(b, a);
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "collision/RectDistance.h"
+
 namespace pivot {
 
 namespace {
@@ -30,6 +32,35 @@ VisibilityPrm::VisibilityPrm(const Scene& scene, const CollisionWorld& world,
       grid_(1.0) {
   for (std::size_t g = 0; g < scene.grasps.size(); ++g)
     heldByGrasp_.push_back(transferAssembly(scene, static_cast<int>(g)));
+  findGaps();
+}
+
+void VisibilityPrm::findGaps() {
+  // Gaps between two box obstacles (or an obstacle and the bounds) that the box could fit
+  // through are the narrow passages of the scene: each is tried as a crossing, across the gap,
+  // before any random sample, so no seed misses one.
+  std::vector<FloorRect> rects;
+  for (const Obstacle& o : scene_->obstacles)
+    if (const auto* b = std::get_if<BoxObstacle>(&o.shape))
+      rects.push_back(FloorRect::make({b->cx, b->cy, b->yaw}, b->sx, b->sy));
+  const Bounds& b = scene_->bounds;
+  const double w = b.xmax - b.xmin, h = b.ymax - b.ymin;
+  rects.push_back(FloorRect::make({(b.xmin + b.xmax) / 2, b.ymin - 0.5, 0.0}, w + 2, 1.0));
+  rects.push_back(FloorRect::make({(b.xmin + b.xmax) / 2, b.ymax + 0.5, 0.0}, w + 2, 1.0));
+  rects.push_back(FloorRect::make({b.xmin - 0.5, (b.ymin + b.ymax) / 2, 0.0}, 1.0, h + 2));
+  rects.push_back(FloorRect::make({b.xmax + 0.5, (b.ymin + b.ymax) / 2, 0.0}, 1.0, h + 2));
+  const double fit = std::min(scene_->object_sx, scene_->object_sy);
+  const double widest = 2.0 * std::max(scene_->object_sx, scene_->object_sy);
+  for (std::size_t i = 0; i < rects.size(); ++i) {
+    for (std::size_t j = i + 1; j < rects.size(); ++j) {
+      const double gap = rectDistance(rects[i], rects[j]);
+      if (gap <= fit || gap > widest) continue;
+      const auto [p, q] = rectClosestPoints(rects[i], rects[j]);
+      const double across = std::atan2(q[1] - p[1], q[0] - p[0]);
+      gaps_.push_back(
+          {(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, wrapAngle(across + std::numbers::pi / 2.0)});
+    }
+  }
 }
 
 int VisibilityPrm::addNode(const Pose2& q, NodeKind kind) {
@@ -166,6 +197,10 @@ bool VisibilityPrm::samplePassage(Rng& rng) {
 
 bool VisibilityPrm::step(Rng& rng) {
   if (finished()) return false;
+  if (nextGap_ < gaps_.size()) {
+    crossPassage(gaps_[nextGap_++], false);
+    return !finished();
+  }
   std::optional<Pose2> sample;
   if (rng.uniform() < 0.5) {
     for (int i = 0; i < 20 && !sample; ++i) sample = sampler_.narrow(rng);

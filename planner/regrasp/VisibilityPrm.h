@@ -56,6 +56,7 @@ class VisibilityPrm {
   /// `asDiffusion`: the nodes are diffusion nodes, not guards and a connector.
   bool crossPassage(const Pose2& sample, bool asDiffusion);
   Pose2 centred(const Pose2& q) const;
+  void findGaps();
   void addCriticalNodes(int a, int b, const PlanarPath& path);
 
   const Scene* scene_;
@@ -72,6 +73,8 @@ class VisibilityPrm {
   std::vector<int> guards_;
   std::vector<int> critical_;
   int failures_ = 0;
+  std::vector<Pose2> gaps_;  ///< passage candidates from the obstacles' geometry
+  std::size_t nextGap_ = 0;
 };
 
 }  // namespace pivot

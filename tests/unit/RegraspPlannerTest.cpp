@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "TestFiles.h"
+#include "collision/MotionValidator.h"
 #include "optimize/PlanningRun.h"
+#include "regrasp/VisibilityPrm.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
 #include "scene/SceneJson.h"
@@ -116,6 +118,26 @@ TEST(RegraspPlanner, TraceRebuildsTheRoadmaps) {
   // The file says the same as the events in memory.
   const Json doc = parseJsonText(traceToText(planner.trace(), {scene.name, 2, 4, 0.5}), "t.json");
   EXPECT_EQ(parseTrace(doc, "t.json").events.size(), events.size());
+}
+
+// The gaps between walls that the box fits through get straight crossings whatever the seed:
+// the slots of two_passages, where the regrasps happen.
+TEST(RegraspPlanner, VisibilityPrmCrossesEverySlot) {
+  const Scene scene = loadScene(test::sourceFile("scenes/two_passages.json"));
+  const CollisionWorld world(scene);
+  const MotionValidator validator(world);
+  const ReedsSheppSteering steering(scene.planner.turning_radius);
+  const RegraspSettings settings;
+  VisibilityPrm prm(scene, world, validator, steering, settings, nullptr);
+  Rng rng(99);
+  for (int i = 0; i < 40; ++i) prm.step(rng);
+  for (const Pose2 slot : {Pose2{3.5, 1.5, 0.0}, Pose2{9.0, 2.5, 0.0}}) {
+    bool crossed = false;
+    for (const RoadmapNode& n : prm.roadmap().nodes())
+      crossed = crossed || (std::abs(n.q.x - slot.x) < 0.1 && std::abs(n.q.y - slot.y) < 0.03 &&
+                            std::abs(std::sin(n.q.yaw)) < 0.05);
+    EXPECT_TRUE(crossed) << "no crossing at (" << slot.x << ", " << slot.y << ")";
+  }
 }
 
 TEST(RegraspPlanner, OptimizationOnlyShortensAndStaysValid) {
