@@ -47,26 +47,11 @@ bool separatedByAxesOf(const FloorRect& a, const FloorRect& b) {
   return lo[0] > a.hx || hi[0] < -a.hx || lo[1] > a.hy || hi[1] < -a.hy;
 }
 
-double pointSegmentSq(double px, double py, double ax, double ay, double bx, double by) {
-  const double ex = bx - ax, ey = by - ay;
-  const double len = ex * ex + ey * ey;
-  double t = len > 0.0 ? ((px - ax) * ex + (py - ay) * ey) / len : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  const double dx = ax + t * ex - px, dy = ay + t * ey - py;
-  return dx * dx + dy * dy;
-}
-
-}  // namespace
-
-double pointRectDistance(double x, double y, const Pose2& centre, double hx, double hy) {
-  const Pose2 local = relative(centre, {x, y, 0.0});
-  return std::hypot(std::max(std::abs(local.x) - hx, 0.0), std::max(std::abs(local.y) - hy, 0.0));
-}
-
-std::pair<std::array<double, 2>, std::array<double, 2>> rectClosestPoints(const FloorRect& a,
-                                                                          const FloorRect& b) {
+// Over every corner of one rectangle and every side of the other: for disjoint convex polygons
+// the closest pair has a corner of one of them. Returns the squared distance.
+double closestCornerPair(const FloorRect& a, const FloorRect& b, std::array<double, 2>& pa,
+                         std::array<double, 2>& pb) {
   double best = std::numeric_limits<double>::infinity();
-  std::array<double, 2> pa{}, pb{};
   for (int pass = 0; pass < 2; ++pass) {
     const FloorRect& p = pass == 0 ? a : b;
     const FloorRect& q = pass == 0 ? b : a;
@@ -89,6 +74,20 @@ std::pair<std::array<double, 2>, std::array<double, 2>> rectClosestPoints(const 
       }
     }
   }
+  return best;
+}
+
+}  // namespace
+
+double pointRectDistance(double x, double y, const Pose2& centre, double hx, double hy) {
+  const Pose2 local = relative(centre, {x, y, 0.0});
+  return std::hypot(std::max(std::abs(local.x) - hx, 0.0), std::max(std::abs(local.y) - hy, 0.0));
+}
+
+std::pair<std::array<double, 2>, std::array<double, 2>> rectClosestPoints(const FloorRect& a,
+                                                                          const FloorRect& b) {
+  std::array<double, 2> pa{}, pb{};
+  closestCornerPair(a, b, pa, pb);
   return {pa, pb};
 }
 
@@ -98,21 +97,8 @@ bool rectsOverlap(const FloorRect& a, const FloorRect& b) {
 
 double rectDistance(const FloorRect& a, const FloorRect& b) {
   if (rectsOverlap(a, b)) return 0.0;
-  // Disjoint convex polygons: the closest pair has a corner of one of them.
-  double best = std::numeric_limits<double>::infinity();
-  for (int pass = 0; pass < 2; ++pass) {
-    const FloorRect& p = pass == 0 ? a : b;
-    const FloorRect& q = pass == 0 ? b : a;
-    for (int i = 0; i < 4; ++i) {
-      const double px = p.corners[2 * i], py = p.corners[2 * i + 1];
-      for (int j = 0; j < 4; ++j) {
-        const int k = (j + 1) % 4;
-        best = std::min(best, pointSegmentSq(px, py, q.corners[2 * j], q.corners[2 * j + 1],
-                                             q.corners[2 * k], q.corners[2 * k + 1]));
-      }
-    }
-  }
-  return std::sqrt(best);
+  std::array<double, 2> pa{}, pb{};
+  return std::sqrt(closestCornerPair(a, b, pa, pb));
 }
 
 }  // namespace pivot
