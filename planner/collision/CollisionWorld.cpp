@@ -132,23 +132,12 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     object->computeAABB();
     impl_->obstacles.push_back({obstacle.name, std::move(object)});
   }
-  // Walls just outside the bounds keep every body inside them.
-  const Bounds& b = scene.bounds;
-  const double t = 1.0, h = 10.0;
-  const double w = b.xmax - b.xmin, d = b.ymax - b.ymin;
-  const double cx = (b.xmin + b.xmax) / 2.0, cy = (b.ymin + b.ymax) / 2.0;
-  const std::array<std::array<double, 4>, 4> walls = {{
-      {cx, b.ymin - t / 2.0, w + 2 * t, t},
-      {cx, b.ymax + t / 2.0, w + 2 * t, t},
-      {b.xmin - t / 2.0, cy, t, d + 2 * t},
-      {b.xmax + t / 2.0, cy, t, d + 2 * t},
-  }};
-  for (const auto& wall : walls) {
-    auto object =
-        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(wall[2], wall[3], h),
-                                                prismTransform({wall[0], wall[1], 0.0}, h));
+  for (const BoxObstacle& wall : boundsWalls(scene.bounds)) {
+    auto object = std::make_unique<fcl::CollisionObjectd>(
+        std::make_shared<fcl::Boxd>(wall.sx, wall.sy, wall.height),
+        prismTransform({wall.cx, wall.cy, wall.yaw}, wall.height));
     object->computeAABB();
-    impl_->rects.push_back(FloorRect::make({wall[0], wall[1], 0.0}, wall[2], wall[3]));
+    impl_->rects.push_back(FloorRect::make({wall.cx, wall.cy, wall.yaw}, wall.sx, wall.sy));
     impl_->rectObstacle.push_back(impl_->obstacles.size());
     impl_->obstacles.push_back({kBoundsName, std::move(object)});
   }

@@ -27,13 +27,9 @@ ConfigurationSampler::ConfigurationSampler(const Scene& scene, const CollisionWo
       obstacles_.push_back({m.pose, 0.0, 0.0});
     }
   }
-  // The bounds' walls are obstacles too, with heading 0.
-  const Bounds& b = scene.bounds;
-  const double w = b.xmax - b.xmin, h = b.ymax - b.ymin;
-  obstacles_.push_back({{(b.xmin + b.xmax) / 2, b.ymin - 0.5, 0.0}, w / 2 + 1, 0.5});
-  obstacles_.push_back({{(b.xmin + b.xmax) / 2, b.ymax + 0.5, 0.0}, w / 2 + 1, 0.5});
-  obstacles_.push_back({{b.xmin - 0.5, (b.ymin + b.ymax) / 2, 0.0}, 0.5, h / 2 + 1});
-  obstacles_.push_back({{b.xmax + 0.5, (b.ymin + b.ymax) / 2, 0.0}, 0.5, h / 2 + 1});
+  // The bounds' walls are obstacles too.
+  for (const BoxObstacle& wall : boundsWalls(scene.bounds))
+    obstacles_.push_back({{wall.cx, wall.cy, wall.yaw}, wall.sx / 2.0, wall.sy / 2.0});
 }
 
 Pose2 ConfigurationSampler::uniform(Rng& rng) const {

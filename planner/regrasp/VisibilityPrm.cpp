@@ -39,16 +39,13 @@ void VisibilityPrm::findGaps() {
   // Gaps between two box obstacles (or an obstacle and the bounds) that the box could fit
   // through are the narrow passages of the scene: each is tried as a crossing, across the gap,
   // before any random sample, so no seed misses one.
-  std::vector<FloorRect> rects;
+  std::vector<BoxObstacle> boxes;
   for (const Obstacle& o : scene_->obstacles)
-    if (const auto* b = std::get_if<BoxObstacle>(&o.shape))
-      rects.push_back(FloorRect::make({b->cx, b->cy, b->yaw}, b->sx, b->sy));
-  const Bounds& b = scene_->bounds;
-  const double w = b.xmax - b.xmin, h = b.ymax - b.ymin;
-  rects.push_back(FloorRect::make({(b.xmin + b.xmax) / 2, b.ymin - 0.5, 0.0}, w + 2, 1.0));
-  rects.push_back(FloorRect::make({(b.xmin + b.xmax) / 2, b.ymax + 0.5, 0.0}, w + 2, 1.0));
-  rects.push_back(FloorRect::make({b.xmin - 0.5, (b.ymin + b.ymax) / 2, 0.0}, 1.0, h + 2));
-  rects.push_back(FloorRect::make({b.xmax + 0.5, (b.ymin + b.ymax) / 2, 0.0}, 1.0, h + 2));
+    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) boxes.push_back(*b);
+  for (const BoxObstacle& wall : boundsWalls(scene_->bounds)) boxes.push_back(wall);
+  std::vector<FloorRect> rects;
+  for (const BoxObstacle& b : boxes)
+    rects.push_back(FloorRect::make({b.cx, b.cy, b.yaw}, b.sx, b.sy));
   const double fit = std::min(scene_->object_sx, scene_->object_sy);
   const double widest = 2.0 * std::max(scene_->object_sx, scene_->object_sy);
   for (std::size_t i = 0; i < rects.size(); ++i) {

@@ -4,6 +4,18 @@
 
 namespace pivot {
 
+std::array<BoxObstacle, 4> boundsWalls(const Bounds& b) {
+  const double t = 1.0, h = 10.0;
+  const double w = b.xmax - b.xmin, d = b.ymax - b.ymin;
+  const double cx = (b.xmin + b.xmax) / 2.0, cy = (b.ymin + b.ymax) / 2.0;
+  return {{
+      {cx, b.ymin - t / 2.0, w + 2 * t, t, 0.0, h},
+      {cx, b.ymax + t / 2.0, w + 2 * t, t, 0.0, h},
+      {b.xmin - t / 2.0, cy, t, d + 2 * t, 0.0, h},
+      {b.xmax + t / 2.0, cy, t, d + 2 * t, 0.0, h},
+  }};
+}
+
 std::vector<Pose2> faceGrasps(double sx, double sy, const RobotSpec& robot) {
   const double reach = robot.grasp_gap + robot.depth / 2.0;
   const double pi = std::numbers::pi;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -76,6 +77,10 @@ struct Scene {
   std::filesystem::path source;  ///< the file it was read from, if any
   Json extra = Json::object();   ///< unknown fields of every section, kept on save
 };
+
+/// Walls 1 m thick and 10 m high just outside the bounds (below, above, left, right): how the
+/// collision world keeps every body inside them.
+std::array<BoxObstacle, 4> boundsWalls(const Bounds& bounds);
 
 /// The four face grasps of a box (+x, +y, -x, -y faces), robot poses in the object frame.
 std::vector<Pose2> faceGrasps(double sx, double sy, const RobotSpec& robot);
