@@ -53,6 +53,7 @@ int runPlan(const PlanArgs& args) {
                                 showProgress ? RegraspPlanner::ProgressCallback(printProgress)
                                              : RegraspPlanner::ProgressCallback());
   if (showProgress) std::fprintf(stderr, "\n");
+  const double seconds = run.plan.planning_time_s;  // shown even when left out of the file
   if (args.no_timings) dropTimings(run.plan);
   try {
     savePlan(run.plan, out);
@@ -75,8 +76,8 @@ int runPlan(const PlanArgs& args) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "%s: solved with %d regrasps in %.2f s: box path %.2f m, walk %.2f m (%s)",
-                scene.name.c_str(), plan.regrasps(), run.plan.planning_time_s, report.object_path_m,
-                report.walk_m, out.c_str());
+                scene.name.c_str(), plan.regrasps(), seconds, report.object_path_m, report.walk_m,
+                out.c_str());
   std::cout << buf << "\n";
   return kOk;
 }
