@@ -179,7 +179,7 @@ std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind k
       walkOfLink_.push_back(std::move(*walk));
       components_.unite(ga, gb);
       if (trace_)
-        trace_->regrasp(e, ra, rb, q, added[i].grasp, added[j].grasp, walkOfLink_.back().length());
+        trace_->regrasp(e, ra, rb, q, added[i].grasp, added[j].grasp, walkOfLink_.back());
     }
   }
   return free;

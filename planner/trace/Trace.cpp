@@ -68,7 +68,7 @@ void Trace::edge(const RoadmapRef& roadmap, int id, int a, int b, const std::str
 }
 
 void Trace::regrasp(int id, int a, int b, const Pose2& object, int fromGrasp, int toGrasp,
-                    double length) {
+                    const PlanarPath& walk) {
   if (!enabled_) return;
   TraceEvent e;
   e.type = TraceEvent::Type::Regrasp;
@@ -79,7 +79,8 @@ void Trace::regrasp(int id, int a, int b, const Pose2& object, int fromGrasp, in
   e.q = object;
   e.from_grasp = fromGrasp;
   e.to_grasp = toGrasp;
-  e.length = length;
+  e.length = walk.length();
+  e.walk = walk;
   events_.push_back(std::move(e));
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/PlanarPath.h"
 #include "geometry/Pose2.h"
 #include "roadmap/Roadmap.h"
 
@@ -37,7 +38,7 @@ struct TraceEvent {
     Node,      ///< node `id` added to `roadmap` at `q` with `kind`
     Edge,      ///< edge `id` added to `roadmap` between nodes `a` and `b`: `word`, `length`
     Regrasp,   ///< regrasp link: regrasp roadmap edge `id` between nodes `a` and `b`, the robot
-               ///< walking from grasp `from_grasp` to `to_grasp` around the box at `q`; `length`
+               ///< walking `walk` from grasp `from_grasp` to `to_grasp` around the box at `q`
     Solution,  ///< a path was found: `length` (cost), `regrasps`
     Optimize,  ///< the optimizer changed the plan: `text` says what, `length` is the new length
   };
@@ -55,6 +56,7 @@ struct TraceEvent {
   int to_grasp = -1;
   int regrasps = 0;
   std::string text;
+  PlanarPath walk;  ///< Regrasp only: the robot's walk from node a's pose to node b's
 };
 
 /// The log of every roadmap change, appended to by the planner as it runs.
@@ -63,7 +65,8 @@ class Trace {
   void phase(Phase p);
   void node(const RoadmapRef& roadmap, int id, const Pose2& q, NodeKind kind);
   void edge(const RoadmapRef& roadmap, int id, int a, int b, const std::string& word, double length);
-  void regrasp(int id, int a, int b, const Pose2& object, int fromGrasp, int toGrasp, double length);
+  void regrasp(int id, int a, int b, const Pose2& object, int fromGrasp, int toGrasp,
+               const PlanarPath& walk);
   void solution(double cost, int regrasps);
   void optimize(const std::string& what, double length);
 

@@ -1,5 +1,7 @@
 #include "trace/TraceJson.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace pivot {
@@ -144,6 +146,59 @@ class RoadmapCounts {
   std::vector<int> edges_;
 };
 
+// A walk as {"start": pose, "radius": r, "pieces": [["L+", 0.52], ["S-", 0.3],
+// ["I", 0.4, [dx, dy, dyaw]]]}: exactly the path the planner checked, so it draws as walked.
+Json walkJson(const PlanarPath& walk) {
+  Json pieces = Json::array();
+  for (const PathPiece& p : walk.pieces()) {
+    if (p.kind == PathPiece::Kind::Linear) {
+      pieces.push_back(Json::array({"I", p.length, poseJson(p.delta)}));
+      continue;
+    }
+    const char* letter = p.kind == PathPiece::Kind::Left    ? "L"
+                         : p.kind == PathPiece::Kind::Right ? "R"
+                                                            : "S";
+    pieces.push_back(Json::array({std::string(letter) + (p.forward ? "+" : "-"), p.length}));
+  }
+  Json j = Json::object();
+  j["start"] = poseJson(walk.start());
+  j["radius"] = walk.radius();
+  j["pieces"] = std::move(pieces);
+  return j;
+}
+
+PlanarPath readWalk(const JsonReader& r) {
+  r.expectObject();
+  const double radius = r.at("radius").positive();
+  PlanarPath walk(readPose(r.at("start")), radius);
+  const JsonReader pieces = r.at("pieces");
+  const std::size_t count = pieces.expectArray();
+  for (std::size_t i = 0; i < count; ++i) {
+    const JsonReader p = pieces.at(i);
+    p.expectArray();
+    const std::string word = p.at(0).string();
+    PathPiece piece;
+    piece.length = p.at(1).nonNegative();
+    if (word == "I") {
+      p.expectArray(3);
+      piece.kind = PathPiece::Kind::Linear;
+      piece.delta = readPose(p.at(2));
+    } else if (word.size() == 2 && std::string("LSR").find(word[0]) != std::string::npos &&
+               (word[1] == '+' || word[1] == '-')) {
+      piece.kind = word[0] == 'L'   ? PathPiece::Kind::Left
+                   : word[0] == 'R' ? PathPiece::Kind::Right
+                                    : PathPiece::Kind::Straight;
+      piece.forward = word[1] == '+';
+      p.expectArray(2);
+    } else {
+      p.at(0).fail("unknown path piece " + describeJson(p.at(0).value()) +
+                   ", expected \"L+\", \"L-\", \"S+\", \"S-\", \"R+\", \"R-\" or \"I\"");
+    }
+    walk.append(piece);
+  }
+  return walk;
+}
+
 TraceEvent readEvent(const JsonReader& r, int grasps, RoadmapCounts& counts) {
   r.expectObject();
   TraceEvent e;
@@ -177,8 +232,13 @@ TraceEvent readEvent(const JsonReader& r, int grasps, RoadmapCounts& counts) {
         e.q = readPose(r.at("q"));
         e.from_grasp = readGrasp(r.at("from_grasp"), grasps);
         e.to_grasp = readGrasp(r.at("to_grasp"), grasps);
+        e.walk = readWalk(r.at("walk"));
       }
       e.length = r.at("length").nonNegative();
+      if (e.type == TraceEvent::Type::Regrasp &&
+          std::abs(e.length - e.walk.length()) > 1e-9 * std::max(1.0, e.length))
+        r.at("length").fail("the walk is " + describeJson(e.walk.length()) + " m long, not " +
+                            describeJson(e.length));
       counts.addEdge(e.roadmap, id, e.id, a, e.a, b, e.b);
       break;
     }
@@ -227,6 +287,7 @@ Json traceEventToJson(const TraceEvent& e) {
       j["from_grasp"] = e.from_grasp;
       j["to_grasp"] = e.to_grasp;
       j["length"] = e.length;
+      j["walk"] = walkJson(e.walk);
       break;
     case TraceEvent::Type::Solution:
       j["length"] = e.length;

@@ -93,6 +93,12 @@ void applyEvent(RoadmapState& state, const TraceEvent& event) {
     case TraceEvent::Type::Regrasp:
       // The link is a regrasp roadmap edge whatever `roadmap` says; its steering is a walk.
       addEdge(state, event, state.regrasp, "walk");
+      // The walk must join the link's two robot poses, or the viewer would draw a lie.
+      if (planarDistance(event.walk.start(), state.regrasp.node(event.a).q) > 1e-6 ||
+          planarDistance(event.walk.end(), state.regrasp.node(event.b).q) > 1e-6)
+        reject(state, event, "its walk does not join the poses of regrasp nodes " +
+                                 std::to_string(event.a) + " and " + std::to_string(event.b));
+      state.regraspWalks.push_back(event.walk);
       break;
     case TraceEvent::Type::Solution:
       state.solved = true;

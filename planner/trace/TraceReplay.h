@@ -19,6 +19,7 @@ struct RoadmapState {
   Phase phase = Phase::Walk;  ///< the phase running (the first one before any phase event)
   std::vector<Roadmap> grasps;
   Roadmap object, regrasp, walk;
+  std::vector<PlanarPath> regraspWalks;  ///< the walk of each regrasp roadmap edge
   bool solved = false;       ///< a solution event was applied
   double length = 0.0;       ///< of the latest solution, or of the plan the optimizer left
   int regrasps = 0;          ///< of the latest solution

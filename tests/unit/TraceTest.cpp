@@ -21,6 +21,16 @@ RoadmapRef grasp(int g) {
   return {RoadmapRef::Kind::Grasp, g};
 }
 
+// A walk round the box from regrasp node 0 to node 1: an arc, then a sidestep and turn.
+PlanarPath walkAround() {
+  PlanarPath w({2.52, 1.5, 0.0}, 0.3);
+  w.append({PathPiece::Kind::Left, 1.0, true, {}});
+  const Pose2 arcEnd = w.end(), to{3.1, 2.08, -1.5707963};
+  w.append({PathPiece::Kind::Linear, 2.1, true,
+            {to.x - arcEnd.x, to.y - arcEnd.y, to.yaw - arcEnd.yaw}});
+  return w;
+}
+
 // Every event type, every roadmap; the comments give each event's index.
 Trace handMadeTrace() {
   Trace t;
@@ -42,7 +52,7 @@ Trace handMadeTrace() {
   t.node(grasp(1), 0, {3.1, 1.5, 0.0}, NodeKind::Critical);          // 15
   t.node(kRegrasp, 0, {2.52, 1.5, 0.0}, NodeKind::Critical);         // 16
   t.node(kRegrasp, 1, {3.1, 2.08, -1.5707963}, NodeKind::Critical);  // 17
-  t.regrasp(0, 0, 1, {3.1, 1.5, 0.0}, 0, 1, 3.1);                    // 18
+  t.regrasp(0, 0, 1, {3.1, 1.5, 0.0}, 0, 1, walkAround());           // 18
   t.phase(Phase::Diffusion);                                         // 19
   t.node(grasp(1), 1, {7.5, 1.5, 1e-300}, NodeKind::Diffusion);      // 20
   t.edge(grasp(1), 0, 0, 1, "L-R+", 4.0);                            // 21
@@ -98,7 +108,7 @@ TEST(TraceTest, RecordsEventsAndNothingWhenDisabled) {
   t.phase(Phase::Done);
   t.node(kObject, 4, {}, NodeKind::Guard);
   t.edge(kObject, 2, 0, 1, "S+", 1.0);
-  t.regrasp(1, 0, 1, {}, 1, 0, 1.0);
+  t.regrasp(1, 0, 1, {}, 1, 0, walkAround());
   t.solution(1.0, 0);
   t.optimize("x", 1.0);
   EXPECT_EQ(t.size(), 26u);
@@ -124,9 +134,13 @@ TEST(TraceTest, TextHasHeaderThenOneEventPerLine) {
   EXPECT_EQ(lines[7 + 13],
             "    {\"type\":\"node\",\"roadmap\":\"grasp 0\",\"id\":1,\"q\":[3.1,1.5,0.0],"
             "\"kind\":\"critical\"},");
-  EXPECT_EQ(lines[7 + 18],
-            "    {\"type\":\"regrasp\",\"id\":0,\"a\":0,\"b\":1,\"q\":[3.1,1.5,0.0],"
-            "\"from_grasp\":0,\"to_grasp\":1,\"length\":3.1},");
+  EXPECT_EQ(lines[7 + 18].rfind(
+                "    {\"type\":\"regrasp\",\"id\":0,\"a\":0,\"b\":1,\"q\":[3.1,1.5,0.0],"
+                "\"from_grasp\":0,\"to_grasp\":1,\"length\":3.1,\"walk\":{\"start\":[2.52,1.5,"
+                "0.0],\"radius\":0.3,\"pieces\":[[\"L+\",1.0],[\"I\",2.1,[",
+                0),
+            0u)
+      << lines[7 + 18];
   EXPECT_EQ(lines[7 + 22], "    {\"type\":\"solution\",\"length\":12.5,\"regrasps\":1},");
   EXPECT_EQ(lines[7 + 24],
             "    {\"type\":\"optimize\",\"text\":\"shortcut between nodes 3 and 7 "
@@ -209,6 +223,9 @@ TEST(TraceTest, ReplayRebuildsEveryRoadmapAtAnyCount) {
   expectCounts(s19.regrasp, {2, 1, 1}, "regrasp @19");
   EXPECT_EQ(s19.regrasp.edge(0).word, "walk");
   EXPECT_EQ(s19.regrasp.edge(0).length, 3.1);
+  ASSERT_EQ(s19.regraspWalks.size(), 1u);
+  EXPECT_EQ(s19.regraspWalks[0].word(), "L+I");
+  EXPECT_EQ(s19.regraspWalks[0].end().x, walkAround().end().x);
   EXPECT_FALSE(s19.solved);
 
   const RoadmapState s23 = replay(ev, 23, 2);
@@ -245,6 +262,9 @@ TEST(TraceTest, ReplayRefusesEventsThatDoNotFit) {
   EXPECT_THROW(replay(ev, ev.size(), 2), std::invalid_argument);
   ev = good.events();
   ev[6].id = 0;
+  EXPECT_THROW(replay(ev, ev.size(), 2), std::invalid_argument);
+  ev = good.events();
+  ev[18].walk = PlanarPath({2.0, 1.5, 0.0}, 0.3);  // starts 0.52 m from regrasp node 0
   EXPECT_THROW(replay(ev, ev.size(), 2), std::invalid_argument);
 }
 
@@ -398,6 +418,11 @@ TEST(TraceTest, MalformedTracesAreRejectedNamingFileAndPath) {
        "t.json: events[9].length: must be >= 0, got -1.0"},
       {"missing word", [](Json& d) { d["events"][9].erase("word"); },
        "t.json: events[9].word: missing required field"},
+      {"bad walk piece", [](Json& d) { d["events"][18]["walk"]["pieces"][0][0] = "L"; },
+       "t.json: events[18].walk.pieces[0][0]: unknown path piece \"L\", expected \"L+\", "
+       "\"L-\", \"S+\", \"S-\", \"R+\", \"R-\" or \"I\""},
+      {"walk of another length", [](Json& d) { d["events"][18]["length"] = 3.0; },
+       "t.json: events[18].length: the walk is 3.1 m long, not 3.0"},
       {"event not an object", [](Json& d) { d["events"][0] = 3; },
        "t.json: events[0]: expected an object, got a number"},
   };
