@@ -19,6 +19,7 @@ add_library(pivot_planner
   collision/SceneCheck.cpp
   plan/PlanJson.cpp
   plan/PlanValidator.cpp
+  plan/PlanPlayback.cpp
   regrasp/ConfigurationSampler.cpp
   regrasp/WalkRoadmap.cpp
   regrasp/VisibilityPrm.cpp

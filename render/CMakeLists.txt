@@ -1,14 +1,21 @@
 # The renderer: OpenGL 3.3 core, headless through EGL. No main, no printing, no global state;
 # it uses planner/ only for the data it draws.
 add_library(pivot_render
+  DrawList.cpp
   EglContext.cpp
+  GpuBatch.cpp
+  Layers.cpp
+  Legend.cpp
+  OrbitCamera.cpp
   PngWriter.cpp
+  RoadmapGeometry.cpp
+  SceneGeometry.cpp
   SceneRenderer.cpp
+  TextAtlas.cpp
   TopCamera.cpp
-  TopViewGeometry.cpp
 )
 # Included as "render/EglContext.h", so a reader sees which library a header is from.
 target_include_directories(pivot_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pivot_render
   PUBLIC pivot_planner
-  PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG)
+  PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG PkgConfig::IMGUI)

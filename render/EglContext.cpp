@@ -143,17 +143,23 @@ Status EglContext::create(Size size, std::unique_ptr<EglContext>& out, EglPlatfo
 }
 
 Status EglContext::createFramebuffers() {
-  auto makeTarget = [this](int samples, unsigned& fbo, unsigned& color) {
+  // A colour and a depth buffer (the perspective view needs one) of `samples` samples.
+  auto makeTarget = [this](int samples, unsigned& fbo, unsigned& color, unsigned& depth) {
     glGenFramebuffers(1, &fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glGenRenderbuffers(1, &color);
-    glBindRenderbuffer(GL_RENDERBUFFER, color);
-    if (samples > 1)
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, size_.width,
-                                       size_.height);
-    else
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size_.width, size_.height);
+    auto storage = [&](unsigned& buffer, GLenum format) {
+      glGenRenderbuffers(1, &buffer);
+      glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+      if (samples > 1)
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, size_.width,
+                                         size_.height);
+      else
+        glRenderbufferStorage(GL_RENDERBUFFER, format, size_.width, size_.height);
+    };
+    storage(color, GL_RGBA8);
+    storage(depth, GL_DEPTH_COMPONENT24);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
     return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
   };
 
@@ -166,16 +172,18 @@ Status EglContext::createFramebuffers() {
                           std::to_string(size_.height) + " exceeds the renderer's limit of " +
                           std::to_string(maxSize));
 
-  if (!makeTarget(1, resolveFbo_, resolveColor_))
+  if (!makeTarget(1, resolveFbo_, resolveColor_, resolveDepth_))
     return Status::failed("the OpenGL framebuffer is incomplete");
   samples_ = maxSamples >= 4 ? 4 : 1;
-  if (samples_ > 1 && !makeTarget(samples_, drawFbo_, drawColor_)) samples_ = 1;
+  if (samples_ > 1 && !makeTarget(samples_, drawFbo_, drawColor_, drawDepth_)) samples_ = 1;
   if (samples_ == 1) {
     // Without multisampling, draw straight into the buffer that is read back.
     if (drawFbo_ != 0) glDeleteFramebuffers(1, &drawFbo_);
     if (drawColor_ != 0) glDeleteRenderbuffers(1, &drawColor_);
+    if (drawDepth_ != 0) glDeleteRenderbuffers(1, &drawDepth_);
     drawFbo_ = resolveFbo_;
     drawColor_ = 0;
+    drawDepth_ = 0;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
   if (glGetError() != GL_NO_ERROR) return Status::failed("OpenGL error creating the framebuffers");
@@ -188,8 +196,10 @@ EglContext::~EglContext() {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, static_cast<EGLContext>(context_))) {
     if (drawFbo_ != 0 && drawFbo_ != resolveFbo_) glDeleteFramebuffers(1, &drawFbo_);
     if (drawColor_ != 0) glDeleteRenderbuffers(1, &drawColor_);
+    if (drawDepth_ != 0) glDeleteRenderbuffers(1, &drawDepth_);
     if (resolveFbo_ != 0) glDeleteFramebuffers(1, &resolveFbo_);
     if (resolveColor_ != 0) glDeleteRenderbuffers(1, &resolveColor_);
+    if (resolveDepth_ != 0) glDeleteRenderbuffers(1, &resolveDepth_);
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, static_cast<EGLContext>(context_));
   }

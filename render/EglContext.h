@@ -48,8 +48,9 @@ class EglContext final : public RenderContext {
   std::string platform_;
   std::string renderer_;
   int samples_ = 1;
-  unsigned drawFbo_ = 0, drawColor_ = 0;        // multisampled, or the resolve one itself
-  unsigned resolveFbo_ = 0, resolveColor_ = 0;  // single-sampled, read back
+  // Multisampled, or the resolve one itself; then single-sampled, read back.
+  unsigned drawFbo_ = 0, drawColor_ = 0, drawDepth_ = 0;
+  unsigned resolveFbo_ = 0, resolveColor_ = 0, resolveDepth_ = 0;
 };
 
 }  // namespace pivot::render

@@ -33,6 +33,32 @@ inline constexpr Rgba kTransitTrail{0.62f, 0.22f, 0.72f, 1.0f};   // the robot w
 inline constexpr Rgba kFootprint{0.20f, 0.55f, 0.55f, 0.85f};     // robot footprint outlines
 inline constexpr Rgba kRegrasp{0.86f, 0.11f, 0.17f, 1.0f};        // where a transit begins
 inline constexpr Rgba kRegraspRing{1.0f, 1.0f, 1.0f, 1.0f};       // sets it off from the trails
+inline constexpr Rgba kSupportEdge{0.55f, 0.10f, 0.05f, 1.0f};    // the box's supporting edge
+inline constexpr Rgba kRobot{0.80f, 0.82f, 0.86f, 1.0f};          // links without a material
+
+// Roadmaps: the object roadmap in greys and black, each grasp in a hue of its own, the regrasp
+// roadmap in red like the regrasp points, diffusion in magenta.
+inline constexpr Rgba kObjectEdge{0.35f, 0.35f, 0.38f, 0.55f};
+inline constexpr Rgba kGuard{0.15f, 0.15f, 0.18f, 1.0f};
+inline constexpr Rgba kConnector{0.55f, 0.55f, 0.60f, 1.0f};
+inline constexpr Rgba kCritical{0.98f, 0.80f, 0.10f, 1.0f};
+inline constexpr Rgba kStartGoalNode{0.91f, 0.47f, 0.10f, 1.0f};
+inline constexpr Rgba kRegraspNode{0.86f, 0.11f, 0.17f, 1.0f};
+inline constexpr Rgba kRegraspLink{0.86f, 0.11f, 0.17f, 0.40f};
+inline constexpr Rgba kWalkEdge{0.45f, 0.62f, 0.45f, 0.35f};
+inline constexpr Rgba kWalkNode{0.35f, 0.55f, 0.35f, 0.8f};
+inline constexpr Rgba kDiffusion{0.85f, 0.20f, 0.75f, 1.0f};
+inline constexpr Rgba kLegendPanel{1.0f, 1.0f, 1.0f, 0.85f};
+inline constexpr Rgba kLegendText{0.10f, 0.10f, 0.12f, 1.0f};
+
+/// The colour of grasp g's manipulation roadmap: eight hues, then again.
+inline Rgba graspColour(int g) {
+  static constexpr Rgba kHues[8] = {
+      {0.12f, 0.47f, 0.71f, 1.0f}, {0.17f, 0.63f, 0.17f, 1.0f}, {0.58f, 0.40f, 0.74f, 1.0f},
+      {0.09f, 0.75f, 0.81f, 1.0f}, {0.55f, 0.34f, 0.29f, 1.0f}, {0.74f, 0.74f, 0.13f, 1.0f},
+      {0.50f, 0.50f, 0.50f, 1.0f}, {0.00f, 0.30f, 0.30f, 1.0f}};
+  return kHues[((g % 8) + 8) % 8];
+}
 }  // namespace palette
 
 }  // namespace pivot::render

@@ -4,26 +4,36 @@
 
 namespace pivot::render {
 
-TopCamera TopCamera::frame(const Bounds& bounds, Size viewport, double margin) {
+TopCamera TopCamera::frame(const Bounds& bounds, Size viewport, double margin, int insetRight) {
   TopCamera c;
   c.viewport = viewport;
-  c.centerX = (bounds.xmin + bounds.xmax) / 2.0;
-  c.centerY = (bounds.ymin + bounds.ymax) / 2.0;
   const double w = bounds.xmax - bounds.xmin, h = bounds.ymax - bounds.ymin;
   const double pad = margin * std::max(w, h);
-  const double vw = std::max(viewport.width, 1), vh = std::max(viewport.height, 1);
+  const double inset = std::clamp(insetRight, 0, viewport.width / 2);
+  const double vw = std::max(viewport.width - inset, 1.0), vh = std::max(viewport.height, 1);
   c.metersPerPixel = std::max((w + 2 * pad) / vw, (h + 2 * pad) / vh);
   if (!(c.metersPerPixel > 0.0)) c.metersPerPixel = 1.0;
+  // Centred in the part of the picture left of the inset.
+  c.centerY = (bounds.ymin + bounds.ymax) / 2.0;
+  c.centerX = (bounds.xmin + bounds.xmax) / 2.0 + inset / 2.0 * c.metersPerPixel;
   return c;
 }
 
-void TopCamera::clipTransform(float& sx, float& sy, float& ox, float& oy) const {
+CameraView TopCamera::view() const {
   const double kx = 2.0 / (metersPerPixel * std::max(viewport.width, 1));
   const double ky = 2.0 / (metersPerPixel * std::max(viewport.height, 1));
-  sx = static_cast<float>(kx);
-  sy = static_cast<float>(ky);
-  ox = static_cast<float>(-centerX * kx);
-  oy = static_cast<float>(-centerY * ky);
+  CameraView v;
+  v.viewport = viewport;
+  v.metersPerPixel = metersPerPixel;
+  v.topDown = true;
+  v.worldToClip.setIdentity();
+  v.worldToClip(0, 0) = static_cast<float>(kx);
+  v.worldToClip(1, 1) = static_cast<float>(ky);
+  v.worldToClip(0, 3) = static_cast<float>(-centerX * kx);
+  v.worldToClip(1, 3) = static_cast<float>(-centerY * ky);
+  // Heights up to 50 m map into the clip range; no depth test runs in the top view anyway.
+  v.worldToClip(2, 2) = -1.0f / 50.0f;
+  return v;
 }
 
 }  // namespace pivot::render

@@ -6,9 +6,14 @@
 #include "Command.h"
 #include "SceneLoading.h"
 #include "plan/PlanJson.h"
+#include "plan/PlanPlayback.h"
 #include "render/EglContext.h"
+#include "render/OrbitCamera.h"
 #include "render/PngWriter.h"
 #include "render/SceneRenderer.h"
+#include "render/TopCamera.h"
+#include "trace/TraceJson.h"
+#include "trace/TraceReplay.h"
 
 namespace pivot::app {
 
@@ -17,7 +22,13 @@ namespace {
 struct RenderArgs {
   std::string scene;
   std::string plan;
+  std::string trace;
+  std::optional<long long> step;
+  std::string phase;
+  std::optional<double> time;
+  std::string camera = "top";
   std::string size = "1280x720";
+  std::string layers = "default";
   std::string out;
 };
 
@@ -34,6 +45,37 @@ std::optional<render::Size> parseSize(const std::string& text) {
   return s;
 }
 
+// The number of events to replay for --step or --phase, or nothing after printing why.
+std::optional<std::size_t> replayCount(const RenderArgs& args, const TraceFile& trace) {
+  const std::size_t n = trace.events.size();
+  if (args.step) {
+    if (*args.step < 0 || static_cast<std::size_t>(*args.step) > n) {
+      std::cerr << "pivot render: --step " << *args.step << ": the trace " << args.trace
+                << " has " << n << " events, so steps run from 0 to " << n << "\n";
+      return std::nullopt;
+    }
+    return static_cast<std::size_t>(*args.step);
+  }
+  if (!args.phase.empty()) {
+    // The state as the phase ended: every event up to the next phase's start.
+    std::optional<std::size_t> begin;
+    for (std::size_t i = 0; i < n; ++i) {
+      const TraceEvent& e = trace.events[i];
+      if (e.type != TraceEvent::Type::Phase) continue;
+      if (begin) return i;
+      if (args.phase == phaseName(e.phase)) begin = i;
+    }
+    if (begin) return n;
+    std::cerr << "pivot render: --phase " << args.phase << ": the trace " << args.trace
+              << " has no such phase; its phases are";
+    for (const TraceEvent& e : trace.events)
+      if (e.type == TraceEvent::Type::Phase) std::cerr << " " << phaseName(e.phase);
+    std::cerr << "\n";
+    return std::nullopt;
+  }
+  return n;
+}
+
 int runRender(const RenderArgs& args) {
   const auto size = parseSize(args.size);
   if (!size) {
@@ -41,14 +83,65 @@ int runRender(const RenderArgs& args) {
               << ", got '" << args.size << "'\n";
     return kBadInput;
   }
+  render::LayerSet layers = render::LayerSet::defaults();
+  if (args.layers != "default") {
+    std::string error;
+    const auto parsed = render::parseLayers(args.layers, error);
+    if (!parsed) {
+      std::cerr << "pivot render: --layers: " << error << "\n";
+      return kBadInput;
+    }
+    layers = *parsed;
+  }
+  if (args.camera != "top" && args.camera != "perspective") {
+    std::cerr << "pivot render: --camera: expected top or perspective, got '" << args.camera
+              << "'\n";
+    return kBadInput;
+  }
+  if (args.trace.empty() && (args.step || !args.phase.empty())) {
+    std::cerr << "pivot render: --step and --phase need --trace\n";
+    return kBadInput;
+  }
+  if (args.time && args.plan.empty()) {
+    std::cerr << "pivot render: --time needs --plan\n";
+    return kBadInput;
+  }
   auto loaded = loadCheckedScene(args.scene, std::cerr, true);
   if (!loaded) return kBadInput;
+  const Scene& scene = loaded->scene;
+
   std::optional<Plan> plan;
-  if (!args.plan.empty()) {
+  std::optional<TraceFile> trace;
+  try {
+    if (!args.plan.empty()) plan = loadPlan(args.plan);
+    if (!args.trace.empty()) trace = loadTrace(args.trace);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  }
+  if (args.time) {
+    const double duration = PlanPlayback(*plan).duration();
+    if (!(*args.time >= 0.0) || *args.time > duration) {
+      std::cerr << "pivot render: --time " << *args.time << ": the plan " << args.plan
+                << " lasts " << duration << " s at the playback speeds, so times run from 0 to "
+                << duration << "\n";
+      return kBadInput;
+    }
+  }
+  std::optional<RoadmapState> roadmaps;
+  if (trace) {
+    if (trace->header.grasps != static_cast<int>(scene.grasps.size())) {
+      std::cerr << "pivot render: " << args.trace << ": the trace has " << trace->header.grasps
+                << " grasps but the scene " << args.scene << " has " << scene.grasps.size()
+                << ": was it planned on another scene?\n";
+      return kBadInput;
+    }
+    const auto count = replayCount(args, *trace);
+    if (!count) return kBadInput;
     try {
-      plan = loadPlan(args.plan);
-    } catch (const InputError& e) {
-      std::cerr << e.what() << "\n";
+      roadmaps = replay(trace->events, *count, trace->header.grasps);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "pivot render: " << args.trace << ": " << e.what() << "\n";
       return kBadInput;
     }
   }
@@ -64,11 +157,25 @@ int runRender(const RenderArgs& args) {
               << "\n";
     return kNoDisplay;
   }
+  render::Frame frame;
+  frame.scene = &scene;
+  frame.plan = plan ? &*plan : nullptr;
+  frame.roadmaps = roadmaps ? &*roadmaps : nullptr;
+  frame.turningRadius = trace ? trace->header.turning_radius : scene.planner.turning_radius;
+  frame.time = args.time;
+  frame.layers = layers;
   // The renderer's GL objects go before the context that owns them.
   std::unique_ptr<render::SceneRenderer> renderer;
   render::Image image;
   render::Status s = render::SceneRenderer::create(renderer);
-  if (s.ok()) s = renderer->drawTopView(*context, loaded->scene, plan ? &*plan : nullptr);
+  if (s.ok()) {
+    const render::CameraView camera =
+        args.camera == "top"
+            ? render::TopCamera::frame(scene.bounds, *size, 0.05, renderer->legendWidth(frame))
+                  .view()
+            : render::OrbitCamera::frame(scene.bounds, *size).view();
+    s = renderer->draw(*context, camera, frame);
+  }
   if (s.ok()) s = context->readPixels(image);
   renderer.reset();
   if (!s.ok()) {
@@ -87,13 +194,31 @@ int runRender(const RenderArgs& args) {
 
 void addRenderCommand(CLI::App& app, CommandRun& run) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* sub =
-      app.add_subcommand("render",
-                         "Draw the top view of a scene, and of a plan, to a PNG without a display "
-                         "(exit 0 written, 2 bad input, 3 no EGL display)");
+  CLI::App* sub = app.add_subcommand(
+      "render",
+      "Draw a scene, and a plan, a trace step or a playback time, to a PNG without a display "
+      "(exit 0 written, 2 bad input, 3 no EGL display)");
   sub->add_option("SCENE", args->scene, "pivot-scene/1 file")->required();
   sub->add_option("--plan", args->plan, "pivot-plan/1 file to draw over the scene");
+  sub->add_option("--trace", args->trace, "pivot-trace/1 file whose roadmaps to draw");
+  auto* step = sub->add_option("--step", args->step,
+                               "draw the roadmaps after the trace's first K events (0 = none; "
+                               "default: all of them)");
+  auto* phase = sub->add_option("--phase", args->phase,
+                                "draw the roadmaps as the phase ended: walk, visibility, "
+                                "seeding, diffusion, optimization or done");
+  step->excludes(phase);
+  sub->add_option("--time", args->time,
+                  "draw the box and the robot at this playback time of the plan, seconds "
+                  "(nominal speeds: 0.1 m/s carrying, 0.25 m/s walking)");
+  sub->add_option("--camera", args->camera, "top (orthographic, straight down) or perspective")
+      ->capture_default_str();
   sub->add_option("--size", args->size, "picture size WxH in pixels")->capture_default_str();
+  sub->add_option("--layers", args->layers,
+                  "comma-separated layers: grid, obstacles, boxes, object, grasps, regrasp, "
+                  "walk, diffusion, plan, robot, legend, all, none, grasp:<index>; default: all "
+                  "but walk")
+      ->capture_default_str();
   sub->add_option("--out", args->out, "PNG file to write")->required();
   sub->callback([&run, args] { run = [args] { return runRender(*args); }; });
 }

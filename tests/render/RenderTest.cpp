@@ -51,6 +51,16 @@ int countNear(const Image& image, Rgba colour) {
   return n;
 }
 
+// The top view framing the bounds, without the legend (it would cover probed pixels).
+Status drawTop(SceneRenderer& renderer, RenderContext& context, const Scene& scene,
+               const Plan* plan) {
+  Frame f;
+  f.scene = &scene;
+  f.plan = plan;
+  f.layers.set(Layer::Legend, false);
+  return renderer.draw(context, TopCamera::frame(scene.bounds, context.size()).view(), f);
+}
+
 // Renders a scene (and maybe a plan) at `size` into `image`, asserting every step.
 void render(const Scene& scene, const Plan* plan, Size size, Image& image) {
   std::unique_ptr<EglContext> context;
@@ -59,7 +69,7 @@ void render(const Scene& scene, const Plan* plan, Size size, Image& image) {
   std::unique_ptr<SceneRenderer> renderer;
   Status s = SceneRenderer::create(renderer);
   ASSERT_TRUE(s.ok()) << s.message;
-  s = renderer->drawTopView(*context, scene, plan);
+  s = drawTop(*renderer, *context, scene, plan);
   ASSERT_TRUE(s.ok()) << s.message;
   s = context->readPixels(image);
   ASSERT_TRUE(s.ok()) << s.message;
@@ -76,10 +86,13 @@ TEST(TopCamera, FramesTheBoundsWithAMarginKeepingTheAspect) {
   EXPECT_NEAR(c.pixelX(0.0), 0.45 / c.metersPerPixel, 1e-9);
   EXPECT_LT(c.pixelY(6.0), c.pixelY(0.0));  // y up in the world, row 0 at the top
   EXPECT_GT(c.pixelY(6.0), 0.0);
-  float sx, sy, ox, oy;
-  c.clipTransform(sx, sy, ox, oy);
-  EXPECT_NEAR(4.5 * sx + ox, 0.0, 1e-6);
-  EXPECT_NEAR(0.45 / c.metersPerPixel, (0.0 * sx + ox + 1.0) / 2.0 * 320, 1e-3);
+  const Eigen::Matrix4f m = c.view().worldToClip;
+  EXPECT_NEAR((m * Eigen::Vector4f(4.5f, 3.0f, 0.0f, 1.0f)).x(), 0.0, 1e-6);
+  EXPECT_NEAR((m * Eigen::Vector4f(4.5f, 3.0f, 0.0f, 1.0f)).y(), 0.0, 1e-6);
+  const double left = (m * Eigen::Vector4f(0.0f, 0.0f, 0.0f, 1.0f)).x();
+  EXPECT_NEAR(0.45 / c.metersPerPixel, (left + 1.0) / 2.0 * 320, 1e-3);
+  EXPECT_NEAR(c.worldX(c.pixelX(1.25)), 1.25, 1e-9);
+  EXPECT_NEAR(c.worldY(c.pixelY(5.5)), 5.5, 1e-9);
 }
 
 TEST(EglContext, OpensHeadlessWithMultisampling) {
@@ -106,7 +119,7 @@ TEST(EglContext, EachPlatformDrawsTheSamePicture) {
     EXPECT_EQ(context->platform(), i == 0 ? "device" : "surfaceless");
     std::unique_ptr<SceneRenderer> renderer;
     ASSERT_TRUE(SceneRenderer::create(renderer).ok());
-    ASSERT_TRUE(renderer->drawTopView(*context, scene, nullptr).ok());
+    ASSERT_TRUE(drawTop(*renderer, *context, scene, nullptr).ok());
     ASSERT_TRUE(context->readPixels(pictures[i]).ok());
   }
   EXPECT_EQ(pictures[0].rgba, pictures[1].rgba);
@@ -122,7 +135,7 @@ TEST(EglContext, ContextsLiveSideBySide) {
   std::unique_ptr<SceneRenderer> renderer;
   ASSERT_TRUE(first->makeCurrent().ok());
   ASSERT_TRUE(SceneRenderer::create(renderer).ok());
-  ASSERT_TRUE(renderer->drawTopView(*first, scene, nullptr).ok());
+  ASSERT_TRUE(drawTop(*renderer, *first, scene, nullptr).ok());
   Image image;
   ASSERT_TRUE(first->readPixels(image).ok());
   EXPECT_TRUE(near(image, 0, 0, palette::kBackground));
