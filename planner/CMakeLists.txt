@@ -29,8 +29,15 @@ add_library(pivot_planner
   regrasp/RegraspPlanner.cpp
   optimize/PlanOptimizer.cpp
   optimize/PlanningRun.cpp
+  robot/RobotModel.cpp
+  robot/Kinematics.cpp
+  robot/Hrp2.cpp
 )
 target_include_directories(pivot_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pivot_planner
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fcl assimp::assimp)
+# URDF reading for the robot model; urdfdom brings TinyXML, also used there for the XML checks.
+# Neither appears in our headers.
+find_package(urdfdom REQUIRED)
+target_link_libraries(pivot_planner PRIVATE urdfdom::urdfdom_model)

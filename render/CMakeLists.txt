@@ -9,6 +9,7 @@ add_library(pivot_render
   OrbitCamera.cpp
   PngWriter.cpp
   RoadmapGeometry.cpp
+  RobotGeometry.cpp
   SceneGeometry.cpp
   SceneRenderer.cpp
   TextAtlas.cpp

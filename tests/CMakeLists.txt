@@ -20,6 +20,7 @@ add_executable(pivot_unit_tests
   unit/RoadmapTest.cpp
   unit/TraceTest.cpp
   unit/WalkRoadmapTest.cpp
+  unit/RobotModelTest.cpp
 )
 target_link_libraries(pivot_unit_tests PRIVATE pivot_planner fcl GTest::gtest_main)
 target_compile_definitions(pivot_unit_tests PRIVATE
@@ -29,10 +30,13 @@ gtest_discover_tests(pivot_unit_tests DISCOVERY_TIMEOUT 60)
 # The headless renderer: EGL context, top view probed for its colours, PNG files.
 add_executable(pivot_render_tests
   render/RenderTest.cpp
+  render/GoldenTest.cpp
+  render/RoadmapGeometryTest.cpp
 )
 target_link_libraries(pivot_render_tests PRIVATE pivot_render PNG::PNG GTest::gtest_main)
 target_compile_definitions(pivot_render_tests PRIVATE
-  PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIVOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIVOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PIVOT_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/golden_output")
 gtest_discover_tests(pivot_render_tests DISCOVERY_TIMEOUT 60)
 
 # Our implementations checked against well-known reference implementations.
@@ -42,6 +46,21 @@ add_executable(pivot_oracle_tests
 target_include_directories(pivot_oracle_tests PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(pivot_oracle_tests PRIVATE pivot_planner ${OMPL_LIBRARIES} GTest::gtest_main)
 gtest_discover_tests(pivot_oracle_tests DISCOVERY_TIMEOUT 60)
+
+# Our robot kinematics against orocos KDL on the URDFs read by kdl_parser. kdl_parser's CMake
+# package pulls in ROS (rosconsole, pluginlib, ament's Python), so its library is found directly.
+find_package(orocos_kdl REQUIRED)
+find_library(PIVOT_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+find_path(PIVOT_KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
+add_executable(pivot_kdl_oracle_tests
+  oracle/KinematicsKdlTest.cpp
+)
+target_include_directories(pivot_kdl_oracle_tests PRIVATE
+  ${PIVOT_KDL_PARSER_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(pivot_kdl_oracle_tests PRIVATE
+  pivot_planner ${PIVOT_KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} GTest::gtest_main)
+target_compile_definitions(pivot_kdl_oracle_tests PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(pivot_kdl_oracle_tests DISCOVERY_TIMEOUT 60)
 
 # Benchmarks: run by hand (see docs/benchmarks.md); ctest only checks that they run.
 add_executable(pivot_bench_steering bench/SteeringBench.cpp)

@@ -10,6 +10,9 @@
 #include "render/EglContext.h"
 #include "render/OrbitCamera.h"
 #include "render/PngWriter.h"
+#include "render/RobotGeometry.h"
+#include "robot/Kinematics.h"
+#include "scene/SceneJson.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
 #include "trace/TraceJson.h"
@@ -157,8 +160,28 @@ int runRender(const RenderArgs& args) {
               << "\n";
     return kNoDisplay;
   }
+  // The robot model standing where the plan has the robot at --time; its footprint when the
+  // scene's model cannot be read (a warning, as for planning).
+  render::DrawList robotBody;
+  if (args.time && layers.has(render::Layer::Robot)) {
+    const auto urdf = resolveScenePath(scene, scene.robot.model);
+    try {
+      if (!urdf) throw InputError(args.scene + ": robot.model: file '" + scene.robot.model +
+                                  "' not found");
+      const RobotModel model = RobotModel::load(*urdf);
+      const render::RobotGeometry body(model);
+      const Eigen::VectorXd q = render::standingConfiguration(model);
+      const PlanState state = PlanPlayback(*plan).at(*args.time);
+      body.build(forwardKinematics(model, render::standingBase(model, q, state.robot), q),
+                 robotBody);
+    } catch (const InputError& e) {
+      std::cerr << "pivot render: warning: " << e.what() << "; drawing the robot's footprint\n";
+    }
+  }
+
   render::Frame frame;
   frame.scene = &scene;
+  frame.robot = robotBody.empty() ? nullptr : &robotBody;
   frame.plan = plan ? &*plan : nullptr;
   frame.roadmaps = roadmaps ? &*roadmaps : nullptr;
   frame.turningRadius = trace ? trace->header.turning_radius : scene.planner.turning_radius;

@@ -1,0 +1,79 @@
+#include "RobotGeometry.h"
+
+#include "robot/Hrp2.h"
+#include "robot/Kinematics.h"
+
+namespace pivot::render {
+
+RobotGeometry::RobotGeometry(const RobotModel& model) : model_(&model) {
+  for (const RobotLink& link : model.links()) {
+    std::vector<TriangleMesh> meshes;
+    for (const RobotVisual& v : link.visuals)
+      meshes.push_back(v.shape == RobotVisual::Shape::Mesh ? loadTriangleMesh(v.mesh)
+                                                            : TriangleMesh{});
+    meshes_.push_back(std::move(meshes));
+  }
+}
+
+void RobotGeometry::build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawList& out) const {
+  const auto& links = model_->links();
+  for (std::size_t l = 0; l < links.size() && l < linkPoses.size(); ++l) {
+    for (std::size_t k = 0; k < links[l].visuals.size(); ++k) {
+      const RobotVisual& v = links[l].visuals[k];
+      const Eigen::Isometry3d pose = linkPoses[l] * v.origin;
+      const Rgba c{v.rgba[0], v.rgba[1], v.rgba[2], v.rgba[3]};
+      switch (v.shape) {
+        case RobotVisual::Shape::Box:
+          out.box(pose, v.size, c);
+          break;
+        case RobotVisual::Shape::Cylinder:
+          out.cylinder(pose, v.size.x(), v.size.y(), c);
+          break;
+        case RobotVisual::Shape::Sphere:
+          out.sphere(pose, v.size.x(), c);
+          break;
+        case RobotVisual::Shape::Mesh: {
+          const TriangleMesh& mesh = meshes_[l][k];
+          auto vertex = [&](int i) {
+            const auto& p = mesh.vertices[static_cast<std::size_t>(i)];
+            return pose * Eigen::Vector3d(p[0] * v.scale.x(), p[1] * v.scale.y(),
+                                          p[2] * v.scale.z());
+          };
+          for (const auto& t : mesh.triangles)
+            out.litTriangle(vertex(t[0]), vertex(t[1]), vertex(t[2]), c);
+          break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace pivot::render
+
+namespace pivot::render {
+
+Eigen::VectorXd standingConfiguration(const RobotModel& model) {
+  bool hrp2 = true;
+  for (const std::string& name : hrp2JointNames()) hrp2 = hrp2 && model.jointIndex(name) >= 0;
+  if (hrp2) return halfSittingPose(model);
+  return Eigen::VectorXd::Zero(model.dof())
+      .cwiseMax(model.lowerLimits())
+      .cwiseMin(model.upperLimits());
+}
+
+Eigen::Isometry3d standingBase(const RobotModel& model, const Eigen::VectorXd& q,
+                               const Pose2& floor) {
+  Eigen::Isometry3d place = Eigen::Isometry3d::Identity();
+  place.translate(Eigen::Vector3d(floor.x, floor.y, 0.0));
+  place.rotate(Eigen::AngleAxisd(floor.yaw, Eigen::Vector3d::UnitZ()));
+  const int left = model.linkIndex("left_sole"), right = model.linkIndex("right_sole");
+  if (left < 0 || right < 0) return place;
+  // Where the soles are with the root at the origin: move their midpoint to the floor pose.
+  const auto poses = forwardKinematics(model, Eigen::Isometry3d::Identity(), q);
+  const Eigen::Vector3d mid =
+      (poses[static_cast<std::size_t>(left)].translation() +
+       poses[static_cast<std::size_t>(right)].translation()) / 2.0;
+  return place * Eigen::Translation3d(-mid);
+}
+
+}  // namespace pivot::render

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "DrawList.h"
+#include "collision/MeshLoader.h"
+#include "geometry/Pose2.h"
+#include "robot/RobotModel.h"
+
+namespace pivot::render {
+
+/// A robot's visual shapes, ready to be drawn at any configuration: boxes, cylinders and
+/// spheres from the URDF, and mesh files read once through assimp.
+class RobotGeometry {
+ public:
+  /// Reads the model's mesh visuals; throws InputError naming a mesh that cannot be read.
+  explicit RobotGeometry(const RobotModel& model);
+
+  /// Appends every visual placed by `linkPoses` (world pose of each link, as
+  /// forwardKinematics gives them), lit, in the URDF's colours.
+  void build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawList& out) const;
+
+ private:
+  const RobotModel* model_;
+  std::vector<std::vector<TriangleMesh>> meshes_;  ///< [link][visual], empty for primitives
+};
+
+/// The standing configuration a viewer shows when it has no motion: HRP-2's half-sitting pose
+/// when the model has HRP-2's joints, otherwise every joint at 0 (clamped into its limits).
+Eigen::VectorXd standingConfiguration(const RobotModel& model);
+
+/// The root link's world pose that stands the robot at `floor` (x, y, yaw) with configuration
+/// q: its sole frames (`left_sole`, `right_sole`, when it has them) on the floor and centred on
+/// the floor pose; otherwise the root at the floor pose itself.
+Eigen::Isometry3d standingBase(const RobotModel& model, const Eigen::VectorXd& q,
+                               const Pose2& floor);
+
+}  // namespace pivot::render
