@@ -91,6 +91,13 @@ void GpuBatch::drawLines(std::size_t count) const {
   glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(n));
 }
 
+void GpuBatch::drawLines(std::size_t first, std::size_t end) const {
+  const std::size_t e = std::min(end, lines_.count);
+  if (e <= first) return;
+  glBindVertexArray(lines_.vao);
+  glDrawArrays(GL_LINES, static_cast<GLint>(first), static_cast<GLsizei>(e - first));
+}
+
 void GpuBatch::drawMarkers(std::size_t count) const {
   const std::size_t n = std::min(count, markers_.count);
   if (n == 0) return;

@@ -27,6 +27,8 @@ class GpuBatch {
   // Draw calls; the matching program must be in use. `count` limits to a prefix.
   void drawTriangles(std::size_t count = static_cast<std::size_t>(-1)) const;
   void drawLines(std::size_t count = static_cast<std::size_t>(-1)) const;
+  /// Line vertices [first, end) only: what was appended since `first` was drawn.
+  void drawLines(std::size_t first, std::size_t end) const;
   void drawMarkers(std::size_t count = static_cast<std::size_t>(-1)) const;
 
  private:

@@ -118,6 +118,7 @@ Status SceneRenderer::create(std::unique_ptr<SceneRenderer>& out) {
 }
 
 SceneRenderer::~SceneRenderer() {
+  releaseBackground();
   roadmaps_.clear();
   room_.reset();
   trails_.reset();
@@ -243,16 +244,98 @@ void SceneRenderer::useMarkers(const Eigen::Matrix4f& worldToClip) {
   glUniformMatrix4fv(marker_.worldToClip, 1, GL_FALSE, worldToClip.data());
 }
 
-void SceneRenderer::drawRoadmaps(const Frame& f) {
-  // Edges from the bottom up: walking roadmap, object roadmap, grasps, regrasp links.
-  std::vector<const RoadmapDrawing*> order = {&roadmaps_[2], &roadmaps_[0]};
-  for (std::size_t i = 3; i < roadmaps_.size(); ++i) order.push_back(&roadmaps_[i]);
-  order.push_back(&roadmaps_[1]);
-  for (const RoadmapDrawing* d : order) {
-    if (!roadmapShown(f.layers, d->geometry.ref())) continue;
-    const Roadmap& roadmap = f.roadmaps->roadmap(d->geometry.ref());
-    d->batch->drawLines(d->geometry.counts(roadmap.nodeCount(), roadmap.edgeCount()).lines);
+std::vector<std::size_t> SceneRenderer::edgeCounts(const Frame& f) const {
+  std::vector<std::size_t> counts(roadmaps_.size(), 0);
+  if (f.roadmaps == nullptr) return counts;
+  for (std::size_t i = 0; i < roadmaps_.size(); ++i) {
+    const RoadmapGeometry& g = roadmaps_[i].geometry;
+    if (!roadmapShown(f.layers, g.ref())) continue;
+    const Roadmap& roadmap = f.roadmaps->roadmap(g.ref());
+    counts[i] = g.counts(roadmap.nodeCount(), roadmap.edgeCount()).lines;
   }
+  return counts;
+}
+
+void SceneRenderer::releaseBackground() {
+  if (background_.fbo != 0) glDeleteFramebuffers(1, &background_.fbo);
+  if (background_.color != 0) glDeleteRenderbuffers(1, &background_.color);
+  if (background_.depth != 0) glDeleteRenderbuffers(1, &background_.depth);
+  background_ = Background{};
+}
+
+Status SceneRenderer::drawBackground(const CameraView& camera, const Frame& f, Size size) {
+  GLint target = 0, samples = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  glGetIntegerv(GL_SAMPLES, &samples);
+  Background& bg = background_;
+  if (bg.fbo == 0 || bg.size.width != size.width || bg.size.height != size.height ||
+      bg.samples != samples) {
+    releaseBackground();
+    glGenFramebuffers(1, &bg.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, bg.fbo);
+    auto storage = [&](unsigned& buffer, GLenum format, GLenum attachment) {
+      glGenRenderbuffers(1, &buffer);
+      glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+      if (samples > 1)
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, size.width,
+                                         size.height);
+      else
+        glRenderbufferStorage(GL_RENDERBUFFER, format, size.width, size.height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, buffer);
+    };
+    storage(bg.color, GL_RGBA8, GL_COLOR_ATTACHMENT0);
+    storage(bg.depth, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+      releaseBackground();
+      return Status::failed("the renderer's background framebuffer is incomplete");
+    }
+    bg.size = size;
+    bg.samples = samples;
+  }
+
+  const std::vector<std::size_t> edges = edgeCounts(f);
+  bool again = !bg.valid || bg.worldToClip != camera.worldToClip || !(bg.room == roomKey_) ||
+               bg.layers != f.layers.bits || bg.grasps != f.layers.grasps ||
+               bg.edges.size() != edges.size();
+  for (std::size_t i = 0; !again && i < edges.size(); ++i) again = edges[i] < bg.edges[i];
+  bool more = again;
+  for (std::size_t i = 0; !more && i < edges.size(); ++i) more = edges[i] > bg.edges[i];
+
+  glBindFramebuffer(GL_FRAMEBUFFER, bg.fbo);
+  glViewport(0, 0, size.width, size.height);
+  const bool lit = !camera.topDown;
+  if (again) {
+    const Rgba c = palette::kBackground;
+    glClearColor(c.r, c.g, c.b, 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    useMesh(camera, lit);
+    room_->drawTriangles();
+    bg.edges.assign(edges.size(), 0);
+  }
+  if (more) {
+    // Edges from the bottom up: walking roadmap, object roadmap, grasps, regrasp links.
+    useMesh(camera, lit);
+    std::vector<std::size_t> order = {2, 0};
+    for (std::size_t i = 3; i < roadmaps_.size(); ++i) order.push_back(i);
+    if (roadmaps_.size() > 1) order.push_back(1);
+    for (std::size_t i : order)
+      if (i < roadmaps_.size()) roadmaps_[i].batch->drawLines(bg.edges[i], edges[i]);
+  }
+  bg.valid = true;
+  bg.worldToClip = camera.worldToClip;
+  bg.room = roomKey_;
+  bg.layers = f.layers.bits;
+  bg.grasps = f.layers.grasps;
+  bg.edges = edges;
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, bg.fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+  glBlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+  return Status::success();
 }
 
 void SceneRenderer::drawText(const std::vector<TextVertex>& quads, Size viewport) {
@@ -296,11 +379,6 @@ Status SceneRenderer::draw(RenderContext& context, const CameraView& camera, con
                             f.highlight->markers.end());
   perFrame_->upload(perFrame);
 
-  glViewport(0, 0, size.width, size.height);
-  const Rgba bg = palette::kBackground;
-  glClearColor(bg.r, bg.g, bg.b, 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_BLEND);
   // The picture's alpha stays opaque.
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -314,9 +392,9 @@ Status SceneRenderer::draw(RenderContext& context, const CameraView& camera, con
   glDepthFunc(GL_LEQUAL);
   const bool lit = !camera.topDown;
 
+  if (Status s = drawBackground(camera, f, size); !s.ok()) return s;
+  glViewport(0, 0, size.width, size.height);
   useMesh(camera, lit);
-  room_->drawTriangles();
-  if (f.roadmaps != nullptr) drawRoadmaps(f);
   if (f.plan != nullptr && f.layers.has(Layer::Plan)) trails_->drawTriangles();
   if (f.roadmaps != nullptr) {
     useMarkers(camera.worldToClip);

@@ -69,7 +69,11 @@ class SceneRenderer {
   SceneRenderer() = default;
   Status prepareRoom(const CameraView& camera, const Frame& frame);
   void prepareRoadmaps(const Frame& frame);
-  void drawRoadmaps(const Frame& frame);
+  /// Brings the background (room and roadmap edges) up to the frame and copies it into the
+  /// target framebuffer.
+  Status drawBackground(const CameraView& camera, const Frame& frame, Size size);
+  /// Line vertices to draw of each roadmap, in roadmaps_ order (0 for a hidden one).
+  std::vector<std::size_t> edgeCounts(const Frame& frame) const;
   void useMesh(const CameraView& camera, bool lit);
   void useMarkers(const Eigen::Matrix4f& worldToClip);
   void drawText(const std::vector<TextVertex>& quads, Size viewport);
@@ -99,6 +103,24 @@ class SceneRenderer {
   };
   std::vector<RoadmapDrawing> roadmaps_;  ///< object, regrasp, walk, then grasps
   CacheKey roadmapKey_;
+
+  // The room and the roadmaps' edges drawn once into an offscreen framebuffer of the target's
+  // size and samples (colour and depth), copied into the target every frame. Tens of
+  // thousands of curve segments cost llvmpipe hundreds of milliseconds; a copy costs a few.
+  // A step forward draws only the new edges into it; anything else draws it again.
+  struct Background {
+    unsigned fbo = 0, color = 0, depth = 0;
+    Size size;
+    int samples = -1;
+    bool valid = false;
+    Eigen::Matrix4f worldToClip = Eigen::Matrix4f::Zero();
+    CacheKey room;
+    std::uint32_t layers = 0;
+    std::uint64_t grasps = 0;
+    std::vector<std::size_t> edges;  ///< line vertices drawn, per roadmap
+  };
+  Background background_;
+  void releaseBackground();
 };
 
 }  // namespace pivot::render

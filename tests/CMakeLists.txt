@@ -68,6 +68,11 @@ target_include_directories(pivot_bench_steering PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(pivot_bench_steering PRIVATE pivot_planner ${OMPL_LIBRARIES} benchmark::benchmark)
 add_test(NAME bench_steering_smoke
   COMMAND pivot_bench_steering --benchmark_min_time=0.001)
+add_executable(pivot_bench_render bench/RenderBench.cpp)
+target_link_libraries(pivot_bench_render PRIVATE pivot_render benchmark::benchmark)
+target_compile_definitions(pivot_bench_render PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_render_smoke
+  COMMAND pivot_bench_render --benchmark_min_time=0.001 --benchmark_filter=CachedFrame)
 
 # Command-line tests of the pivot executable.
 add_test(NAME cli_tests
