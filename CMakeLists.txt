@@ -27,6 +27,7 @@ find_package(Threads REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
 # Dear ImGui 1.86 from Debian is a static library with its back ends, found by pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

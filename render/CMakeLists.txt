@@ -3,6 +3,7 @@
 add_library(pivot_render
   DrawList.cpp
   EglContext.cpp
+  GlfwWindow.cpp
   GpuBatch.cpp
   Layers.cpp
   Legend.cpp
@@ -19,4 +20,4 @@ add_library(pivot_render
 target_include_directories(pivot_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pivot_render
   PUBLIC pivot_planner
-  PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG PkgConfig::IMGUI)
+  PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG PkgConfig::IMGUI glfw)

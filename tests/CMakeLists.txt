@@ -39,6 +39,14 @@ target_compile_definitions(pivot_render_tests PRIVATE
   PIVOT_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/golden_output")
 gtest_discover_tests(pivot_render_tests DISCOVERY_TIMEOUT 60)
 
+# The window context, under a virtual X server (xvfb-run, installed by scripts/install-deps).
+add_executable(pivot_window_tests render/WindowTest.cpp)
+target_link_libraries(pivot_window_tests PRIVATE pivot_render PNG::PNG GTest::gtest_main)
+target_compile_definitions(pivot_window_tests PRIVATE
+  PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIVOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_test(NAME window_tests_under_xvfb
+  COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:pivot_window_tests>)
+
 # Our implementations checked against well-known reference implementations.
 add_executable(pivot_oracle_tests
   oracle/ReedsSheppOmplTest.cpp
