@@ -121,6 +121,31 @@ contains "render missing plan message" "$err" "$tmp/none.json: cannot open file"
 expect 3 "render without EGL" -- env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$pivot" render scenes/one_passage.json --out "$tmp/x.png"
 contains "render without EGL message" "$err" "libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0"
 
+# Trace steps, phases, playback times, cameras and layers.
+expect 0 "plan one_passage with a trace" -- "$pivot" plan scenes/one_passage.json --seed 1 --out "$tmp/op.json" --trace "$tmp/op_trace.json" --quiet
+events=$(grep -c '"type":' "$tmp/op_trace.json")
+expect 0 "render a trace step" -- "$pivot" render scenes/one_passage.json --trace "$tmp/op_trace.json" --step 200 --size 160x120 --out "$tmp/step.png"
+expect 0 "render the last step" -- "$pivot" render scenes/one_passage.json --trace "$tmp/op_trace.json" --step "$events" --size 160x120 --out "$tmp/last.png"
+expect 2 "render a step past the end" -- "$pivot" render scenes/one_passage.json --trace "$tmp/op_trace.json" --step $((events + 1)) --out "$tmp/past.png"
+contains "step past the end message" "$err" "has $events events, so steps run from 0 to $events"
+[ ! -e "$tmp/past.png" ] || fail "render a step past the end wrote a file"
+expect 0 "render a phase" -- "$pivot" render scenes/one_passage.json --trace "$tmp/op_trace.json" --phase visibility --layers object,legend --size 160x120 --out "$tmp/vis.png"
+expect 2 "render an unknown phase" -- "$pivot" render scenes/one_passage.json --trace "$tmp/op_trace.json" --phase nap --out "$tmp/x.png"
+contains "unknown phase message" "$err" "--phase nap: the trace $tmp/op_trace.json has no such phase; its phases are walk visibility"
+expect 2 "render a step without a trace" -- "$pivot" render scenes/one_passage.json --step 3 --out "$tmp/x.png"
+contains "step without trace message" "$err" "--step and --phase need --trace"
+expect 2 "render a scene given as the trace" -- "$pivot" render tests/data/corridor.json --trace tests/data/corridor.json --out "$tmp/x.png"
+contains "trace that is a scene message" "$err" "tests/data/corridor.json: format: unknown format"
+expect 0 "render perspective at a time" -- "$pivot" render scenes/one_passage.json --plan "$tmp/op.json" --time 20 --camera perspective --size 160x120 --out "$tmp/persp.png"
+expect 2 "render a time past the plan" -- "$pivot" render scenes/one_passage.json --plan "$tmp/op.json" --time 100000 --out "$tmp/x.png"
+contains "time past the plan message" "$err" "s at the playback speeds, so times run from 0 to"
+expect 2 "render a time without a plan" -- "$pivot" render scenes/one_passage.json --time 1 --out "$tmp/x.png"
+expect 2 "render an unknown camera" -- "$pivot" render scenes/one_passage.json --camera side --out "$tmp/x.png"
+contains "unknown camera message" "$err" "--camera: expected top or perspective, got 'side'"
+expect 2 "render an unknown layer" -- "$pivot" render scenes/one_passage.json --layers object,roof --out "$tmp/x.png"
+contains "unknown layer message" "$err" "--layers: unknown layer 'roof'"
+expect 2 "render a bad grasp layer" -- "$pivot" render scenes/one_passage.json --layers grasp:x --out "$tmp/x.png"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"
   exit 1
