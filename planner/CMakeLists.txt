@@ -29,6 +29,8 @@ add_library(pivot_planner
   regrasp/RegraspPlanner.cpp
   optimize/PlanOptimizer.cpp
   optimize/PlanningRun.cpp
+  motion/PivotingSequence.cpp
+  motion/ZmpPreviewControl.cpp
   robot/RobotModel.cpp
   robot/Kinematics.cpp
   robot/Hrp2.cpp

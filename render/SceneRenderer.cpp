@@ -374,9 +374,12 @@ Status SceneRenderer::draw(RenderContext& context, const CameraView& camera, con
       buildRobotFootprint(*f.scene, state->robot, camera, perFrame);
   }
   if (f.plan != nullptr && f.layers.has(Layer::Plan)) buildRegraspMarkers(*f.plan, perFrame);
-  if (f.highlight != nullptr)
+  if (f.highlight != nullptr) {
+    perFrame.lines.insert(perFrame.lines.end(), f.highlight->lines.begin(),
+                          f.highlight->lines.end());
     perFrame.markers.insert(perFrame.markers.end(), f.highlight->markers.begin(),
                             f.highlight->markers.end());
+  }
   perFrame_->upload(perFrame);
 
   glEnable(GL_BLEND);

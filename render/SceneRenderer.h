@@ -37,7 +37,7 @@ struct Frame {
   std::optional<double> time;
   /// The robot's body at its configuration (triangles), drawn instead of its footprint.
   const DrawList* robot = nullptr;
-  /// Markers drawn over everything, e.g. the GUI's hovered and selected nodes.
+  /// Lines and markers drawn over everything, e.g. the GUI's handles and selected node.
   const DrawList* highlight = nullptr;
   LayerSet layers = LayerSet::defaults();
 };

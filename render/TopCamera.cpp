@@ -4,18 +4,23 @@
 
 namespace pivot::render {
 
-TopCamera TopCamera::frame(const Bounds& bounds, Size viewport, double margin, int insetRight) {
+TopCamera TopCamera::frame(const Bounds& bounds, Size viewport, double margin, Insets insets) {
   TopCamera c;
   c.viewport = viewport;
   const double w = bounds.xmax - bounds.xmin, h = bounds.ymax - bounds.ymin;
   const double pad = margin * std::max(w, h);
-  const double inset = std::clamp(insetRight, 0, viewport.width / 2);
-  const double vw = std::max(viewport.width - inset, 1.0), vh = std::max(viewport.height, 1);
+  // Insets may take at most half of each direction.
+  const int left = std::clamp(insets.left, 0, viewport.width / 2),
+            right = std::clamp(insets.right, 0, viewport.width / 2 - left / 2),
+            top = std::clamp(insets.top, 0, viewport.height / 2),
+            bottom = std::clamp(insets.bottom, 0, viewport.height / 2 - top / 2);
+  const double vw = std::max(viewport.width - left - right, 1),
+               vh = std::max(viewport.height - top - bottom, 1);
   c.metersPerPixel = std::max((w + 2 * pad) / vw, (h + 2 * pad) / vh);
   if (!(c.metersPerPixel > 0.0)) c.metersPerPixel = 1.0;
-  // Centred in the part of the picture left of the inset.
-  c.centerY = (bounds.ymin + bounds.ymax) / 2.0;
-  c.centerX = (bounds.xmin + bounds.xmax) / 2.0 + inset / 2.0 * c.metersPerPixel;
+  // The bounds' centre lands in the middle of the free part.
+  c.centerX = (bounds.xmin + bounds.xmax) / 2.0 + (right - left) / 2.0 * c.metersPerPixel;
+  c.centerY = (bounds.ymin + bounds.ymax) / 2.0 - (top - bottom) / 2.0 * c.metersPerPixel;
   return c;
 }
 

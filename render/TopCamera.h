@@ -6,6 +6,11 @@
 
 namespace pivot::render {
 
+/// Pixels at the picture's edges that something else covers (a legend, the GUI's panels).
+struct Insets {
+  int left = 0, right = 0, top = 0, bottom = 0;
+};
+
 /// An orthographic camera looking straight down at the floor: world x to the right, y up.
 struct TopCamera {
   double centerX = 0.0, centerY = 0.0;
@@ -13,10 +18,10 @@ struct TopCamera {
   Size viewport;
 
   /// Frames `bounds` with `margin` (a fraction of the larger side) all round, keeping the
-  /// aspect ratio: the tighter direction decides the scale. `insetRight` pixels on the right
-  /// are kept free (for the legend).
+  /// aspect ratio: the tighter direction decides the scale. The bounds are centred in what
+  /// `insets` leave free.
   static TopCamera frame(const Bounds& bounds, Size viewport, double margin = 0.05,
-                         int insetRight = 0);
+                         Insets insets = {});
 
   /// Where a floor point lands in the picture: pixel coordinates, row 0 at the top.
   double pixelX(double x) const { return viewport.width / 2.0 + (x - centerX) / metersPerPixel; }

@@ -20,6 +20,8 @@ add_executable(pivot_unit_tests
   unit/RoadmapTest.cpp
   unit/TraceTest.cpp
   unit/WalkRoadmapTest.cpp
+  unit/PivotingSequenceTest.cpp
+  unit/ZmpPreviewControlTest.cpp
   unit/RobotModelTest.cpp
 )
 target_link_libraries(pivot_unit_tests PRIVATE pivot_planner fcl GTest::gtest_main)

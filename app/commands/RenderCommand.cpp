@@ -194,7 +194,7 @@ int runRender(const RenderArgs& args) {
   if (s.ok()) {
     const render::CameraView camera =
         args.camera == "top"
-            ? render::TopCamera::frame(scene.bounds, *size, 0.05, renderer->legendWidth(frame))
+            ? render::TopCamera::frame(scene.bounds, *size, 0.05, {0, renderer->legendWidth(frame)})
                   .view()
             : render::OrbitCamera::frame(scene.bounds, *size).view();
     s = renderer->draw(*context, camera, frame);

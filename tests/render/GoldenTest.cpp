@@ -39,7 +39,7 @@ void expectGolden(const std::string& name, const Frame& frame, bool perspective 
   const Bounds& b = framing != nullptr ? *framing : frame.scene->bounds;
   const CameraView camera =
       perspective ? OrbitCamera::frame(b, kSize, 1.6).view()
-                  : TopCamera::frame(b, kSize, 0.05, renderer->legendWidth(frame)).view();
+                  : TopCamera::frame(b, kSize, 0.05, {0, renderer->legendWidth(frame)}).view();
   Status s = renderer->draw(*context, camera, frame);
   ASSERT_TRUE(s.ok()) << s.message;
   Image actual;

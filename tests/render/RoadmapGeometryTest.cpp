@@ -135,7 +135,7 @@ TEST(RoadmapGeometry, NodeMarkersHaveTheirColoursWhereTheNodesAre) {
   f.turningRadius = scene.planner.turning_radius;
   f.layers = LayerSet::all();
   f.layers.set(Layer::Boxes, false);
-  const TopCamera cam = TopCamera::frame(scene.bounds, size, 0.05, renderer->legendWidth(f));
+  const TopCamera cam = TopCamera::frame(scene.bounds, size, 0.05, {0, renderer->legendWidth(f)});
   ASSERT_TRUE(renderer->draw(*context, cam.view(), f).ok());
   Image image;
   ASSERT_TRUE(context->readPixels(image).ok());
