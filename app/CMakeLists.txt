@@ -6,6 +6,14 @@ add_executable(pivot
   commands/BenchCommand.cpp
   commands/CheckCommand.cpp
   commands/DemoCommand.cpp
+  commands/GuiCommand.cpp
+  gui/EditGeometry.cpp
+  gui/GuiApp.cpp
+  gui/GuiPanels.cpp
+  gui/GuiRunners.cpp
+  gui/GuiScript.cpp
+  gui/PlannerJob.cpp
+  gui/SceneHistory.cpp
   commands/PlanCommand.cpp
   commands/RenderCommand.cpp
   commands/SteerCommand.cpp
@@ -14,6 +22,7 @@ add_executable(pivot
 target_include_directories(pivot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pivot PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                          PIVOT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pivot PRIVATE pivot_planner pivot_render CLI11::CLI11 Threads::Threads)
+target_link_libraries(pivot PRIVATE pivot_planner pivot_render CLI11::CLI11 Threads::Threads
+                                    PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 # build/<preset>/pivot, where the README says it is.
 set_target_properties(pivot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
 
   CommandRun run;
   for (AddCommand add : {addDemoCommand, addCheckCommand, addPlanCommand, addBenchCommand,
-                         addSteerCommand, addValidateCommand, addRenderCommand})
+                         addSteerCommand, addValidateCommand, addRenderCommand, addGuiCommand})
     add(app, run);
 
   try {

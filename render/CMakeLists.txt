@@ -5,10 +5,11 @@ add_library(pivot_render
   EglContext.cpp
   GlfwWindow.cpp
   GpuBatch.cpp
+  ImageCompare.cpp
   Layers.cpp
   Legend.cpp
   OrbitCamera.cpp
-  PngWriter.cpp
+  Png.cpp
   RoadmapGeometry.cpp
   RobotGeometry.cpp
   SceneGeometry.cpp

@@ -16,12 +16,12 @@ double legendPanelWidth(const std::vector<LegendEntry>& entries, const TextAtlas
 }
 
 void buildLegend(const std::vector<LegendEntry>& entries, const TextAtlas& atlas, double width,
-                 std::vector<TextVertex>& text, DrawList& markers) {
+                 double top, std::vector<TextVertex>& text, DrawList& markers) {
   if (entries.empty()) return;
   const double row = atlas.lineHeight() + 3.0;
   const double w = legendPanelWidth(entries, atlas);
   const double h = kPad * 2 + row * static_cast<double>(entries.size()) - 3.0;
-  const double x0 = std::round(width - kMargin - w), y0 = kMargin;
+  const double x0 = std::round(width - kMargin - w), y0 = std::round(top + kMargin);
   atlas.rect(text, x0, y0, x0 + w, y0 + h, palette::kLegendPanel);
   double y = y0 + kPad;
   for (const LegendEntry& e : entries) {

@@ -23,6 +23,6 @@ double legendPanelWidth(const std::vector<LegendEntry>& entries, const TextAtlas
 /// The legend as a panel in the picture's top-right corner: the panel, bands and text as
 /// screen-space quads in `text`, marker swatches in `markers` (pixel coordinates, z = 0).
 void buildLegend(const std::vector<LegendEntry>& entries, const TextAtlas& atlas, double width,
-                 std::vector<TextVertex>& text, DrawList& markers);
+                 double top, std::vector<TextVertex>& text, DrawList& markers);
 
 }  // namespace pivot::render

@@ -421,7 +421,7 @@ Status SceneRenderer::draw(RenderContext& context, const CameraView& camera, con
   if (f.layers.has(Layer::Legend)) {
     std::vector<TextVertex> text;
     DrawList swatches;
-    buildLegend(legendFor(f), *atlas_, size.width, text, swatches);
+    buildLegend(legendFor(f), *atlas_, size.width, f.legendTop, text, swatches);
     drawText(text, size);
     overlay_->upload(swatches);
     useMarkers(pixelsToClip(size));

@@ -40,6 +40,8 @@ struct Frame {
   /// Lines and markers drawn over everything, e.g. the GUI's handles and selected node.
   const DrawList* highlight = nullptr;
   LayerSet layers = LayerSet::defaults();
+  /// Pixels from the top of the picture to the legend (below a menu bar, say).
+  int legendTop = 0;
 };
 
 /// The one renderer of the window and of headless pictures: OpenGL 3.3 core, drawing a Frame

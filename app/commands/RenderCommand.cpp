@@ -9,7 +9,7 @@
 #include "plan/PlanPlayback.h"
 #include "render/EglContext.h"
 #include "render/OrbitCamera.h"
-#include "render/PngWriter.h"
+#include "render/Png.h"
 #include "render/RobotGeometry.h"
 #include "robot/Kinematics.h"
 #include "scene/SceneJson.h"

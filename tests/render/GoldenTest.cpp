@@ -9,7 +9,8 @@
 #include <memory>
 
 #include "../unit/TestFiles.h"
-#include "ImageCompare.h"
+#include "render/ImageCompare.h"
+#include "render/Png.h"
 #include "RoadmapFixtures.h"
 #include "optimize/PlanningRun.h"
 #include "render/EglContext.h"
@@ -25,9 +26,7 @@ namespace pivot::render {
 namespace {
 
 constexpr Size kSize{320, 240};
-constexpr int kMaxChannel = 5;
-constexpr double kMaxFailing = 0.001;
-constexpr double kMaxMean = 1.0;
+const GoldenTolerance kTolerance;
 
 void expectGolden(const std::string& name, const Frame& frame, bool perspective = false,
                   const Bounds* framing = nullptr) {
@@ -54,18 +53,18 @@ void expectGolden(const std::string& name, const Frame& frame, bool perspective 
     return;
   }
   Image expected;
-  ASSERT_TRUE(images::readPng(golden, expected))
+  ASSERT_TRUE(readPng(golden, expected).ok())
       << golden << " is missing or unreadable; write it with PIVOT_UPDATE_GOLDENS=1";
-  const images::ImageDifference d = images::compareImages(actual, expected, kMaxChannel);
+  const ImageDifference d = compareImages(actual, expected, kTolerance.maxChannel);
   ASSERT_TRUE(d.sameSize) << name << ": the golden is " << expected.width << "x"
                           << expected.height;
-  if (d.failingFraction <= kMaxFailing && d.meanChannel <= kMaxMean) return;
+  if (matchesGolden(d, kTolerance)) return;
   const std::filesystem::path out = std::filesystem::path(PIVOT_TEST_OUTPUT);
   std::filesystem::create_directories(out);
   writePng(actual, out / (name + ".actual.png"));
   writePng(d.diff, out / (name + ".diff.png"));
   ADD_FAILURE() << name << ": " << d.failing << " pixels (" << 100.0 * d.failingFraction
-                << "%) differ by more than " << kMaxChannel << "/255, mean difference "
+                << "%) differ by more than " << kTolerance.maxChannel << "/255, mean difference "
                 << d.meanChannel << "/255; see " << (out / (name + ".actual.png")) << " and "
                 << (out / (name + ".diff.png"));
 }

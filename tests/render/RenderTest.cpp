@@ -12,7 +12,7 @@
 #include "plan/PlanJson.h"
 #include "render/EglContext.h"
 #include "render/Palette.h"
-#include "render/PngWriter.h"
+#include "render/Png.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
 #include "scene/SceneJson.h"

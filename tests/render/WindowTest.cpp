@@ -5,7 +5,8 @@
 #include <memory>
 
 #include "../unit/TestFiles.h"
-#include "ImageCompare.h"
+#include "render/ImageCompare.h"
+#include "render/Png.h"
 #include "render/EglContext.h"
 #include "render/GlfwWindow.h"
 #include "render/Palette.h"
@@ -55,7 +56,7 @@ TEST(GlfwWindow, DrawsWhatTheHeadlessContextDraws) {
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(wall[c], want[c], 6);
   // Xvfb's visuals have no multisampling, so the 1-pixel grid lines and every edge differ in
   // their antialiasing; away from edges the pictures agree.
-  const images::ImageDifference d = images::compareImages(onScreen, offScreen, 5);
+  const ImageDifference d = compareImages(onScreen, offScreen, 5);
   ASSERT_TRUE(d.sameSize);
   EXPECT_LT(d.failingFraction, 0.15);
   EXPECT_LT(d.meanChannel, 2.0);

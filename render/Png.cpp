@@ -1,4 +1,4 @@
-#include "PngWriter.h"
+#include "Png.h"
 
 #include <cerrno>
 #include <csetjmp>
@@ -67,6 +67,20 @@ Status writePng(const Image& image, const std::filesystem::path& file) {
     std::filesystem::remove(tmp, ec);
     return Status::failed(file.string() + ": cannot write: " + why);
   }
+  return Status::success();
+}
+
+Status readPng(const std::filesystem::path& file, Image& out) {
+  png_image read{};
+  read.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&read, file.c_str()))
+    return Status::failed(file.string() + ": cannot read the PNG: " + read.message);
+  read.format = PNG_FORMAT_RGBA;
+  out.width = static_cast<int>(read.width);
+  out.height = static_cast<int>(read.height);
+  out.rgba.assign(PNG_IMAGE_SIZE(read), 0);
+  if (!png_image_finish_read(&read, nullptr, out.rgba.data(), 0, nullptr))
+    return Status::failed(file.string() + ": cannot read the PNG: " + read.message);
   return Status::success();
 }
 

@@ -11,4 +11,7 @@ namespace pivot::render {
 /// is renamed over it, so a failure never leaves half a picture.
 Status writePng(const Image& image, const std::filesystem::path& file);
 
+/// Reads a PNG as RGBA8.
+Status readPng(const std::filesystem::path& file, Image& out);
+
 }  // namespace pivot::render

@@ -1,0 +1,445 @@
+#include "GuiApp.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "EditGeometry.h"
+#include "GuiKeys.h"
+#include "PlannerOptions.h"
+#include "SceneLoading.h"
+#include "render/Palette.h"
+#include "render/RoadmapGeometry.h"
+#include "robot/Kinematics.h"
+#include "scene/SceneJson.h"
+
+namespace pivot::app {
+namespace {
+
+constexpr double kHandlePx = 22.0;  // yaw handle: this far beyond the object's edge
+constexpr double kPickPx = 8.0;     // how close the mouse must be to a node or a handle
+
+Scene emptyRoom() {
+  Scene s;
+  s.name = "untitled";
+  s.bounds = {0, 0, 8, 5};
+  s.start = {1.5, 2.5, 0.0};
+  s.goal = {6.5, 2.5, 0.0};
+  s.grasps = faceGrasps(s.object_sx, s.object_sy, s.robot);
+  return s;
+}
+
+}  // namespace
+
+GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scene)
+    : context_(&context) {
+  if (render::Status s = render::SceneRenderer::create(renderer_); !s.ok())
+    throw InputError("cannot start the renderer: " + s.message);
+  if (scene.empty()) {
+    state_.scene = emptyRoom();
+  } else {
+    state_.scene = loadScene(scene);
+    state_.path = scene;
+  }
+  state_.settings.seed = state_.scene.planner.seed;
+  state_.settings.time_limit_s = state_.scene.planner.time_limit_s;
+  afterChange();
+  state_.dirty = false;
+}
+
+GuiApp::~GuiApp() {
+  state_.job.cancel();
+  state_.job.join();
+  renderer_.reset();
+}
+
+bool GuiApp::open(const std::filesystem::path& file) {
+  try {
+    Scene scene = loadScene(file);
+    state_.job.cancel();
+    state_.job.join();
+    state_.job.take();
+    state_.scene = std::move(scene);
+    state_.path = file;
+    state_.history.clear();
+    state_.plan.reset();
+    state_.events.clear();
+    state_.cursor.reset();
+    state_.selection = {};
+    state_.framed = false;
+    state_.settings.seed = state_.scene.planner.seed;
+    state_.settings.time_limit_s = state_.scene.planner.time_limit_s;
+    ++state_.version;
+    afterChange();
+    state_.dirty = false;
+    state_.status = "opened " + file.string();
+    return true;
+  } catch (const InputError& e) {
+    state_.status = e.what();
+    return false;
+  }
+}
+
+bool GuiApp::save(const std::filesystem::path& file) {
+  const std::filesystem::path target = file.empty() ? state_.path : file;
+  if (target.empty()) {
+    state_.status = "save: the scene has no file yet; use Save As";
+    return false;
+  }
+  try {
+    saveScene(state_.scene, target);
+    state_.path = target;
+    state_.dirty = false;
+    state_.status = "saved " + target.string();
+    return true;
+  } catch (const InputError& e) {
+    state_.status = e.what();
+    return false;
+  }
+}
+
+void GuiApp::edited(const Scene& before) {
+  state_.history.record(before);
+  ++state_.version;
+  state_.dirty = true;
+  afterChange();
+}
+
+void GuiApp::afterChange() {
+  Scene& s = state_.scene;
+  // Face grasps follow the box's size and the robot's footprint.
+  if (s.grasps_are_faces) s.grasps = faceGrasps(s.object_sx, s.object_sy, s.robot);
+  state_.problems.clear();
+  state_.worldError.clear();
+  try {
+    state_.world = std::make_unique<CollisionWorld>(s);
+    state_.problems = checkScene(s, *state_.world);
+  } catch (const std::exception& e) {
+    state_.world.reset();
+    state_.worldError = e.what();
+  }
+  // The robot model, for playback; its footprint stands in when it cannot be read.
+  if (!robot_) {
+    if (const auto urdf = resolveScenePath(s, s.robot.model)) {
+      try {
+        robot_ = RobotModel::load(*urdf);
+        robotGeometry_ = std::make_unique<render::RobotGeometry>(*robot_);
+      } catch (const InputError&) {
+        robot_.reset();
+        robotGeometry_.reset();
+      }
+    }
+  }
+}
+
+void GuiApp::startPlanning() {
+  RegraspSettings settings = state_.settings;
+  settings.method = parseMethod(state_.method);
+  state_.plannedVersion = state_.version;
+  state_.job.start(state_.scene, settings);
+  state_.planMessage = "planning...";
+}
+
+void GuiApp::takePlannerResult() {
+  std::optional<PlannerResult> r = state_.job.take();
+  if (!r) return;
+  if (!r->error.empty()) {
+    state_.planMessage = "cannot plan: " + r->error;
+    return;
+  }
+  state_.events = std::move(r->events);
+  state_.header = r->header;
+  state_.cursor = std::make_unique<TraceCursor>(state_.events, state_.header.grasps);
+  state_.cursor->seek(state_.events.size());
+  state_.picked.reset();
+  state_.hovered.reset();
+  state_.time = 0.0;
+  state_.playing = false;
+  if (r->cancelled) {
+    state_.plan.reset();
+    state_.planMessage = "cancelled after " + std::to_string(state_.events.size()) +
+                         " trace events";
+  } else if (r->plan.status == PlanStatus::Solved) {
+    state_.plan = std::move(r->plan);
+    state_.planMessage = "solved with " + std::to_string(state_.plan->regrasps()) +
+                         " regrasps in " + std::to_string(state_.plan->planning_time_s).substr(0, 4) +
+                         " s";
+  } else {
+    state_.planMessage = std::string(statusName(r->plan.status)) + ": " + r->plan.message;
+    state_.plan.reset();
+  }
+  ++state_.planVersion;
+}
+
+render::Insets GuiApp::insets() const {
+  const float menu = ImGui::GetFrameHeight();
+  return {static_cast<int>(kGuiPanelWidth), 0, static_cast<int>(menu),
+          static_cast<int>(kGuiBottomHeight)};
+}
+
+render::CameraView GuiApp::cameraView() const {
+  return state_.perspective ? state_.orbit.view() : state_.top.view();
+}
+
+Eigen::Vector2d GuiApp::floorAt(double px, double py) const {
+  if (!state_.perspective) return {state_.top.worldX(px), state_.top.worldY(py)};
+  Eigen::Vector3d origin, direction;
+  state_.orbit.ray(px, py, origin, direction);
+  if (std::abs(direction.z()) < 1e-9) return {origin.x(), origin.y()};
+  const double t = -origin.z() / direction.z();
+  const Eigen::Vector3d p = origin + t * direction;
+  return {p.x(), p.y()};
+}
+
+Eigen::Vector2d GuiApp::pixelOf(double x, double y) const {
+  if (!state_.perspective) return {state_.top.pixelX(x), state_.top.pixelY(y)};
+  const Eigen::Vector4f c =
+      state_.orbit.view().worldToClip *
+      Eigen::Vector4f(static_cast<float>(x), static_cast<float>(y), 0.0f, 1.0f);
+  const render::Size v = state_.orbit.viewport;
+  return {(c.x() / c.w() + 1.0) / 2.0 * v.width, (1.0 - c.y() / c.w()) / 2.0 * v.height};
+}
+
+std::optional<GuiState::NodeRef> GuiApp::nodeNear(double px, double py) const {
+  if (!state_.cursor) return std::nullopt;
+  const RoadmapState& rs = state_.cursor->state();
+  std::optional<GuiState::NodeRef> best;
+  double bestD = kPickPx;
+  std::vector<RoadmapRef> refs = {{RoadmapRef::Kind::Object, 0}, {RoadmapRef::Kind::Regrasp, 0}};
+  if (state_.layers.has(render::Layer::Walk)) refs.push_back({RoadmapRef::Kind::Walk, 0});
+  for (int g = 0; g < static_cast<int>(rs.grasps.size()); ++g)
+    refs.push_back({RoadmapRef::Kind::Grasp, g});
+  for (const RoadmapRef& ref : refs) {
+    const bool shown =
+        (ref.kind == RoadmapRef::Kind::Object && state_.layers.has(render::Layer::Object)) ||
+        (ref.kind == RoadmapRef::Kind::Regrasp && state_.layers.has(render::Layer::Regrasp)) ||
+        ref.kind == RoadmapRef::Kind::Walk ||
+        (ref.kind == RoadmapRef::Kind::Grasp && state_.layers.has(render::Layer::Grasps) &&
+         state_.layers.showsGrasp(ref.grasp));
+    if (!shown) continue;
+    const render::RoadmapGeometry where(state_.scene, ref, state_.header.turning_radius);
+    const Roadmap& r = rs.roadmap(ref);
+    for (int i = 0; i < r.nodeCount(); ++i) {
+      const Pose2 p = where.nodePoint(r.node(i).q);
+      const Eigen::Vector2d s = pixelOf(p.x, p.y);
+      const double d = std::hypot(s.x() - px, s.y() - py);
+      if (d < bestD) {
+        bestD = d;
+        best = GuiState::NodeRef{ref, i};
+      }
+    }
+  }
+  return best;
+}
+
+void GuiApp::seek(std::size_t count) {
+  if (!state_.cursor) return;
+  state_.cursor->seek(count);
+  state_.picked.reset();
+}
+
+void GuiApp::viewportInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  const double mx = io.MousePos.x, my = io.MousePos.y;
+  const bool overUi = io.WantCaptureMouse;
+  const double mpp = cameraView().metersPerPixel;
+  const Eigen::Vector2d world = floorAt(mx, my);
+
+  // Zoom about the mouse, pan with the right (or middle) button; orbit in perspective.
+  if (!overUi && io.MouseWheel != 0.0f) {
+    const double factor = std::pow(0.85, io.MouseWheel);
+    if (state_.perspective) {
+      state_.orbit.distance = std::clamp(state_.orbit.distance * factor, 0.5, 500.0);
+    } else {
+      state_.top.metersPerPixel = std::clamp(state_.top.metersPerPixel * factor, 1e-4, 10.0);
+      const Eigen::Vector2d after = floorAt(mx, my);
+      state_.top.centerX += world.x() - after.x();
+      state_.top.centerY += world.y() - after.y();
+    }
+  }
+  const bool panButton = ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
+                         ImGui::IsMouseDown(ImGuiMouseButton_Middle);
+  if (drag_.mode == Drag::Mode::None && !overUi &&
+      (ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
+       ImGui::IsMouseClicked(ImGuiMouseButton_Middle))) {
+    drag_.mode = state_.perspective ? Drag::Mode::Orbit : Drag::Mode::Pan;
+    drag_.lastPixel = {mx, my};
+  }
+  if (drag_.mode == Drag::Mode::Pan || drag_.mode == Drag::Mode::Orbit) {
+    const Eigen::Vector2d d = Eigen::Vector2d(mx, my) - drag_.lastPixel;
+    drag_.lastPixel = {mx, my};
+    if (drag_.mode == Drag::Mode::Pan) {
+      state_.top.centerX -= d.x() * state_.top.metersPerPixel;
+      state_.top.centerY += d.y() * state_.top.metersPerPixel;
+    } else {
+      state_.orbit.azimuth -= d.x() * 0.008;
+      state_.orbit.elevation = std::clamp(state_.orbit.elevation + d.y() * 0.008, 0.05, 1.55);
+    }
+    if (!panButton) drag_.mode = Drag::Mode::None;
+    return;
+  }
+
+  state_.hovered.reset();
+  if (!overUi && (state_.mode == GuiMode::Debug)) state_.hovered = nodeNear(mx, my);
+
+  // Left button: pick a node (debugger) or pick and drag a scene object (editor).
+  if (!overUi && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && drag_.mode == Drag::Mode::None) {
+    if (state_.mode == GuiMode::Debug) {
+      state_.picked = state_.hovered;
+    } else if (state_.mode == GuiMode::Edit) {
+      const EditHandle h = handleAt(state_.scene, state_.selection, world, mpp, kHandlePx, kPickPx);
+      if (h.kind != EditHandle::Kind::None) {
+        drag_.mode = h.kind == EditHandle::Kind::Yaw ? Drag::Mode::Rotate : Drag::Mode::Resize;
+        drag_.corner = h.corner;
+      } else {
+        state_.selection = pickAt(state_.scene, world, meshExtents_);
+        if (state_.selection.kind != Selection::Kind::None) {
+          drag_.mode = Drag::Mode::Move;
+          const Pose2 p = selectionPose(state_.scene, state_.selection);
+          drag_.grab = Eigen::Vector2d(p.x, p.y) - world;
+        }
+      }
+      drag_.before = state_.scene;
+      drag_.moved = false;
+    }
+  }
+  if (drag_.mode == Drag::Mode::Move || drag_.mode == Drag::Mode::Rotate ||
+      drag_.mode == Drag::Mode::Resize) {
+    Pose2 p = selectionPose(state_.scene, state_.selection);
+    if (drag_.mode == Drag::Mode::Move) {
+      p.x = world.x() + drag_.grab.x();
+      p.y = world.y() + drag_.grab.y();
+      setSelectionPose(state_.scene, state_.selection, p);
+    } else if (drag_.mode == Drag::Mode::Rotate) {
+      p.yaw = std::atan2(world.y() - p.y, world.x() - p.x);
+      setSelectionPose(state_.scene, state_.selection, p);
+    } else {
+      resizeSelection(state_.scene, state_.selection, drag_.corner, world);
+    }
+    // Q and E turn what is being dragged by 5 degrees.
+    const double step = 5.0 * std::numbers::pi / 180.0;
+    if (ImGui::IsKeyPressed(keys::kQ) || ImGui::IsKeyPressed(keys::kE)) {
+      Pose2 q = selectionPose(state_.scene, state_.selection);
+      q.yaw = wrapAngle(q.yaw + (ImGui::IsKeyPressed(keys::kQ) ? step : -step));
+      setSelectionPose(state_.scene, state_.selection, q);
+    }
+    drag_.moved = true;
+    ++state_.version;  // redraw as it moves; the history entry comes when the drag ends
+    afterChange();
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      drag_.mode = Drag::Mode::None;
+      if (drag_.moved && !(drag_.before.obstacles.size() == state_.scene.obstacles.size() &&
+                           selectionPose(drag_.before, state_.selection) ==
+                               selectionPose(state_.scene, state_.selection) &&
+                           sameSize(drag_.before, state_.scene, state_.selection)))
+        edited(drag_.before);
+    }
+  } else if (drag_.mode != Drag::Mode::None && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    drag_.mode = Drag::Mode::None;
+  }
+}
+
+render::Status GuiApp::drawViewport() {
+  const render::Size size = context_->size();
+  if (!state_.framed || state_.top.viewport.width != size.width ||
+      state_.top.viewport.height != size.height) {
+    if (!state_.framed) {
+      state_.top = render::TopCamera::frame(state_.scene.bounds, size, 0.05, insets());
+      state_.orbit = render::OrbitCamera::frame(state_.scene.bounds, size);
+      state_.framed = true;
+    }
+    state_.top.viewport = size;
+    state_.orbit.viewport = size;
+  }
+  render::Frame f;
+  f.scene = &state_.scene;
+  f.sceneVersion = state_.version;
+  const bool showPlan = state_.plan.has_value();
+  f.plan = showPlan ? &*state_.plan : nullptr;
+  f.planVersion = state_.planVersion;
+  f.layers = state_.layers;
+  f.legendTop = insets().top;
+  if (state_.mode == GuiMode::Debug && state_.cursor) {
+    f.roadmaps = &state_.cursor->state();
+    f.turningRadius = state_.header.turning_radius;
+  }
+  render::DrawList robotBody;
+  if (state_.mode == GuiMode::Playback && showPlan) {
+    f.time = state_.time;
+    if (robot_ && robotGeometry_ && state_.layers.has(render::Layer::Robot)) {
+      const PlanState ps = PlanPlayback(*state_.plan).at(state_.time);
+      const Eigen::VectorXd q = render::standingConfiguration(*robot_);
+      robotGeometry_->build(
+          forwardKinematics(*robot_, render::standingBase(*robot_, q, ps.robot), q), robotBody);
+      f.robot = &robotBody;
+    }
+  }
+  render::DrawList overlay;
+  buildOverlay(overlay);
+  f.highlight = &overlay;
+  return renderer_->draw(*context_, cameraView(), f);
+}
+
+void GuiApp::buildOverlay(render::DrawList& out) const {
+  const double mpp = cameraView().metersPerPixel;
+  auto outline = [&](const Pose2& p, double sx, double sy, render::Rgba c) {
+    const Pose2 corners[4] = {compose(p, {-sx / 2, -sy / 2, 0}), compose(p, {sx / 2, -sy / 2, 0}),
+                              compose(p, {sx / 2, sy / 2, 0}), compose(p, {-sx / 2, sy / 2, 0})};
+    for (int i = 0; i < 4; ++i) {
+      const Pose2 &a = corners[i], &b = corners[(i + 1) % 4];
+      out.line({a.x, a.y, 0.03}, {b.x, b.y, 0.03}, c);
+    }
+  };
+  // Start and goal in red while they collide (the panel says with what).
+  const render::Rgba red{0.9f, 0.1f, 0.1f, 1.0f};
+  for (const SceneProblem& p : state_.problems) {
+    if (!p.error) continue;
+    if (p.path == "start")
+      outline(state_.scene.start, state_.scene.object_sx + 0.04, state_.scene.object_sy + 0.04, red);
+    if (p.path == "goal")
+      outline(state_.scene.goal, state_.scene.object_sx + 0.04, state_.scene.object_sy + 0.04, red);
+  }
+  if (state_.mode == GuiMode::Edit && state_.selection.kind != Selection::Kind::None) {
+    const Pose2 p = selectionPose(state_.scene, state_.selection);
+    const Eigen::Vector2d size = selectionSize(state_.scene, state_.selection, meshExtents_);
+    const render::Rgba sel{0.10f, 0.55f, 0.95f, 1.0f};
+    outline(p, size.x() + 4 * mpp, size.y() + 4 * mpp, sel);
+    for (const EditHandle& h : handlesOf(state_.scene, state_.selection, mpp, kHandlePx)) {
+      if (h.kind == EditHandle::Kind::Yaw) {
+        out.line({p.x, p.y, 0.03}, {h.at.x(), h.at.y(), 0.03}, sel);
+        out.marker(h.at.x(), h.at.y(), 0.05, render::MarkerShape::Disc, 11, sel);
+      } else {
+        out.marker(h.at.x(), h.at.y(), 0.05, render::MarkerShape::Square, 9, sel);
+      }
+    }
+  }
+  if (state_.mode == GuiMode::Debug && state_.cursor) {
+    const RoadmapState& rs = state_.cursor->state();
+    for (const auto& n : {state_.hovered, state_.picked}) {
+      if (!n) continue;
+      const render::RoadmapGeometry g(state_.scene, n->roadmap, state_.header.turning_radius);
+      const Roadmap& r = rs.roadmap(n->roadmap);
+      if (n->node >= r.nodeCount()) continue;
+      const Pose2 p = g.nodePoint(r.node(n->node).q);
+      if (n == state_.picked) {
+        const render::Rgba hi{1.0f, 0.45f, 0.0f, 1.0f};
+        const bool walks = n->roadmap.kind == RoadmapRef::Kind::Regrasp;
+        for (int e : r.incident(n->node)) {
+          const auto points = render::sampleCurve(
+              g.edgeCurve(r, e, walks ? std::span<const PlanarPath>(rs.regraspWalks)
+                                      : std::span<const PlanarPath>()));
+          for (std::size_t i = 1; i < points.size(); ++i)
+            out.line({points[i - 1].x, points[i - 1].y, 0.04}, {points[i].x, points[i].y, 0.04},
+                     hi);
+        }
+        out.marker(p.x, p.y, 0.06, render::MarkerShape::Ring, 16, hi);
+      } else {
+        out.marker(p.x, p.y, 0.06, render::MarkerShape::Ring, 14, {0.1f, 0.1f, 0.1f, 1.0f});
+      }
+    }
+  }
+}
+
+}  // namespace pivot::app

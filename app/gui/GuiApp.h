@@ -1,0 +1,188 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "PlannerJob.h"
+#include "SceneHistory.h"
+#include "collision/CollisionWorld.h"
+#include "collision/SceneCheck.h"
+#include "plan/Plan.h"
+#include "plan/PlanPlayback.h"
+#include "render/Image.h"
+#include "render/OrbitCamera.h"
+#include "render/RenderContext.h"
+#include "render/RobotGeometry.h"
+#include "render/SceneRenderer.h"
+#include "render/TopCamera.h"
+#include "robot/RobotModel.h"
+#include "scene/Scene.h"
+#include "trace/TraceReplay.h"
+
+namespace pivot::app {
+
+/// The fixed layout: a panel on the left, a bar at the bottom, the viewport in between.
+inline constexpr float kGuiPanelWidth = 390.0f;
+inline constexpr float kGuiBottomHeight = 118.0f;
+
+/// What the left panel shows, and so what the viewport and the bottom bar are for.
+enum class GuiMode { Edit, Plan, Debug, Playback, Stats };
+
+/// A scene object the editor can pick: an obstacle, the box at start or at goal.
+struct Selection {
+  enum class Kind { None, Obstacle, Start, Goal };
+  Kind kind = Kind::None;
+  int index = -1;  ///< obstacle index
+  bool operator==(const Selection&) const = default;
+};
+
+/// A screen rectangle of a widget, kept per frame so scripts can press buttons by label.
+struct WidgetRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+/// The whole GUI state in one plain struct (Polyscope's way): panels read and edit it, the
+/// viewport draws it; nothing else holds state.
+struct GuiState {
+  // The document.
+  Scene scene;
+  std::filesystem::path path;  ///< where Save writes; empty for a new scene
+  bool dirty = false;
+  std::uint64_t version = 1;  ///< bumped by every edit
+  SceneHistory history;
+  std::vector<SceneProblem> problems;
+  std::unique_ptr<CollisionWorld> world;
+  std::string worldError;  ///< a collision world that cannot be built (a missing mesh)
+
+  // Planning.
+  RegraspSettings settings;
+  std::string method = "full";
+  PlannerJob job;
+  std::optional<Plan> plan;
+  std::uint64_t planVersion = 0;    ///< bumped when a new plan arrives
+  std::uint64_t plannedVersion = 0;  ///< the scene version the plan was made for
+  std::vector<TraceEvent> events;
+  TraceHeader header;
+  std::string planMessage;  ///< the latest run's outcome in words
+
+  // Debugger.
+  std::unique_ptr<TraceCursor> cursor;
+  render::LayerSet layers = render::LayerSet::defaults();
+  struct NodeRef {
+    RoadmapRef roadmap;
+    int node = -1;
+    bool operator==(const NodeRef&) const = default;
+  };
+  std::optional<NodeRef> hovered, picked;
+
+  // Playback.
+  double time = 0.0;
+  bool playing = false;
+  double speed = 1.0;
+  bool loop = false;
+
+  // View and editing.
+  GuiMode mode = GuiMode::Edit;
+  bool perspective = false;
+  render::TopCamera top;
+  render::OrbitCamera orbit;
+  bool framed = false;
+  Selection selection;
+  std::string status;  ///< the latest message for the status line
+
+  bool quitRequested = false;
+  bool quit = false;
+  std::optional<std::filesystem::path> openRequested;  ///< waiting for "discard changes?"
+  bool screenshotRequested = false;
+  std::filesystem::path screenshotFolder = ".";
+  int screenshots = 0;
+
+  /// Buttons and sliders drawn this frame, by label, for scripts.
+  std::map<std::string, WidgetRect> widgets;
+  /// Values scripts set on sliders by label, applied when the slider is drawn next.
+  std::map<std::string, double> scriptedValues;
+};
+
+/// The Pivot GUI: ImGui panels over the shared renderer's viewport. The caller owns the window
+/// (or EGL context) and the ImGui context with its back ends, and each frame calls, between
+/// ImGui::NewFrame() and ImGui::Render(), buildUi() and then drawViewport().
+class GuiApp {
+ public:
+  /// Loads `scene` (or starts with an empty room when it is empty). Throws InputError for a
+  /// scene that cannot be read. A GL context must be current.
+  GuiApp(render::RenderContext& context, const std::filesystem::path& scene);
+  ~GuiApp();
+
+  /// Builds every panel and handles viewport input for this frame; `dt` is the frame's length.
+  void buildUi(double dt);
+  /// Draws the scene into the context (before ImGui's draw data goes on top).
+  render::Status drawViewport();
+
+  GuiState& state() { return state_; }
+  const GuiState& state() const { return state_; }
+
+  /// Opens a scene now (no question asked); false and a status message when it cannot be read.
+  bool open(const std::filesystem::path& file);
+  /// Saves atomically to `file` (the document's path when empty).
+  bool save(const std::filesystem::path& file = {});
+  /// The world point under a pixel of the window, on the floor.
+  Eigen::Vector2d floorAt(double px, double py) const;
+  /// The pixel where a floor point appears.
+  Eigen::Vector2d pixelOf(double x, double y) const;
+  /// Applies a finished edit: records `before` for undo, marks the document and the plan.
+  void edited(const Scene& before);
+
+ private:
+  void afterChange();
+  void takePlannerResult();
+  void startPlanning();
+  void viewportInput();
+  void shortcuts();
+  void menuBar();
+  void leftPanel();
+  void bottomBar();
+  void modals();
+  void scenePanel();
+  void obstaclePanel();
+  void plannerPanel();
+  void debuggerPanel();
+  void playbackPanel();
+  void statsPanel();
+  void timeline();
+  void playbackBar();
+  bool button(const char* label);
+  bool sliderInt(const char* label, int& value, int lo, int hi);
+  bool sliderDouble(const char* label, double& value, double lo, double hi, const char* format);
+  void seek(std::size_t count);
+  std::optional<GuiState::NodeRef> nodeNear(double px, double py) const;
+  render::CameraView cameraView() const;
+  render::Insets insets() const;
+  void buildOverlay(render::DrawList& out) const;
+
+  render::RenderContext* context_;
+  std::unique_ptr<render::SceneRenderer> renderer_;
+  std::optional<RobotModel> robot_;
+  std::unique_ptr<render::RobotGeometry> robotGeometry_;
+  GuiState state_;
+
+  // An edit in progress in the viewport.
+  struct Drag {
+    enum class Mode { None, Move, Rotate, Resize, Pan, Orbit };
+    Mode mode = Mode::None;
+    Scene before;
+    Eigen::Vector2d grab = Eigen::Vector2d::Zero();  ///< object centre minus grab point
+    Eigen::Vector2d lastPixel = Eigen::Vector2d::Zero();
+    int corner = 0;
+    bool moved = false;
+  };
+  Drag drag_;
+  std::optional<Scene> panelEditBefore_;  ///< the scene when a panel widget was activated
+  mutable std::map<std::string, struct MeshExtent> meshExtents_;
+};
+
+}  // namespace pivot::app

@@ -1,0 +1,744 @@
+// The GUI's panels: menu, left panel (scene, planner, debugger, playback, statistics), the
+// bottom bar (trace timeline or playback), and the questions asked before losing edits.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "EditGeometry.h"
+#include "GuiApp.h"
+#include "GuiKeys.h"
+#include "PlannerOptions.h"
+#include "render/Palette.h"
+#include "scene/SceneJson.h"
+
+namespace pivot::app {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string poseText(const Pose2& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.1f deg)", p.x, p.y, p.yaw / kDeg);
+  return buf;
+}
+
+ImVec4 colour(render::Rgba c) { return {c.r, c.g, c.b, c.a}; }
+
+// Widgets that edit the scene: remember it when one is grabbed, record one undo step when it is
+// let go after a change.
+struct SceneWidget {
+  GuiApp& app;
+  std::optional<Scene>& before;
+  void track() {
+    if (ImGui::IsItemActivated()) before = app.state().scene;
+    if (ImGui::IsItemDeactivatedAfterEdit() && before) {
+      app.edited(*before);
+      before.reset();
+    }
+  }
+};
+
+}  // namespace
+
+bool GuiApp::button(const char* label) {
+  const bool pressed = ImGui::Button(label);
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  state_.widgets[label] = {a.x, a.y, b.x, b.y};
+  return pressed;
+}
+
+bool GuiApp::sliderInt(const char* label, int& value, int lo, int hi) {
+  bool changed = false;
+  if (auto it = state_.scriptedValues.find(label); it != state_.scriptedValues.end()) {
+    value = std::clamp(static_cast<int>(std::lround(it->second)), lo, hi);
+    state_.scriptedValues.erase(it);
+    changed = true;
+  }
+  changed = ImGui::SliderInt(label, &value, lo, hi) || changed;
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  state_.widgets[label] = {a.x, a.y, b.x, b.y};
+  return changed;
+}
+
+bool GuiApp::sliderDouble(const char* label, double& value, double lo, double hi,
+                          const char* format) {
+  bool changed = false;
+  if (auto it = state_.scriptedValues.find(label); it != state_.scriptedValues.end()) {
+    value = std::clamp(it->second, lo, hi);
+    state_.scriptedValues.erase(it);
+    changed = true;
+  }
+  changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &lo, &hi, format) || changed;
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  state_.widgets[label] = {a.x, a.y, b.x, b.y};
+  return changed;
+}
+
+void GuiApp::buildUi(double dt) {
+  state_.widgets.clear();
+  takePlannerResult();
+  if (state_.playing && state_.plan) {
+    const double duration = PlanPlayback(*state_.plan).duration();
+    state_.time += dt * state_.speed;
+    if (state_.time > duration) {
+      state_.time = state_.loop ? std::fmod(state_.time, std::max(duration, 1e-9)) : duration;
+      state_.playing = state_.loop;
+    }
+  }
+  menuBar();
+  leftPanel();
+  bottomBar();
+  modals();
+  shortcuts();
+  viewportInput();
+}
+
+void GuiApp::shortcuts() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (ctrl && pressed(keys::kZ)) {
+    if (shift ? state_.history.redo(state_.scene) : state_.history.undo(state_.scene)) {
+      ++state_.version;
+      state_.dirty = true;
+      afterChange();
+    }
+  }
+  if (ctrl && pressed(keys::kY) && state_.history.redo(state_.scene)) {
+    ++state_.version;
+    state_.dirty = true;
+    afterChange();
+  }
+  if (ctrl && pressed(keys::kS)) {
+    if (state_.path.empty())
+      state_.status = "save: the scene has no file yet; type one beside Save As";
+    else
+      save();
+  }
+  if (ctrl && pressed(keys::kO)) state_.openRequested = std::filesystem::path();
+  if (state_.mode == GuiMode::Edit && state_.selection.kind == Selection::Kind::Obstacle) {
+    if (pressed(keys::kDelete)) {
+      const Scene before = state_.scene;
+      state_.scene.obstacles.erase(state_.scene.obstacles.begin() + state_.selection.index);
+      state_.selection = {};
+      edited(before);
+    } else if (ctrl && pressed(keys::kD)) {
+      const Scene before = state_.scene;
+      Obstacle copy = state_.scene.obstacles[static_cast<std::size_t>(state_.selection.index)];
+      copy.name += "_copy";
+      Pose2 p = selectionPose(state_.scene, state_.selection);
+      state_.scene.obstacles.push_back(copy);
+      state_.selection = {Selection::Kind::Obstacle,
+                          static_cast<int>(state_.scene.obstacles.size()) - 1};
+      p.x += 0.3;
+      p.y += 0.3;
+      setSelectionPose(state_.scene, state_.selection, p);
+      edited(before);
+    }
+  }
+  if (state_.mode == GuiMode::Debug && state_.cursor) {
+    if (pressed(keys::kRight) || (ImGui::IsKeyPressed(keys::kRight, true) && !ctrl))
+      seek(state_.cursor->count() + 1);
+    if (pressed(keys::kLeft) || (ImGui::IsKeyPressed(keys::kLeft, true) && !ctrl))
+      if (state_.cursor->count() > 0) seek(state_.cursor->count() - 1);
+  }
+  if (state_.mode == GuiMode::Playback && pressed(keys::kSpace) && state_.plan)
+    state_.playing = !state_.playing;
+}
+
+void GuiApp::menuBar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) state_.openRequested = std::filesystem::path();
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, !state_.path.empty())) save();
+    if (ImGui::MenuItem("Save As...")) state_.status = "save as: type the file name below";
+    if (ImGui::MenuItem("Screenshot")) state_.screenshotRequested = true;
+    if (ImGui::MenuItem("Quit")) state_.quitRequested = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state_.history.canUndo()) &&
+        state_.history.undo(state_.scene)) {
+      ++state_.version;
+      state_.dirty = true;
+      afterChange();
+    }
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state_.history.canRedo()) &&
+        state_.history.redo(state_.scene)) {
+      ++state_.version;
+      state_.dirty = true;
+      afterChange();
+    }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Top", nullptr, !state_.perspective)) state_.perspective = false;
+    if (ImGui::MenuItem("Perspective", nullptr, state_.perspective)) state_.perspective = true;
+    if (ImGui::MenuItem("Frame the scene")) state_.framed = false;
+    ImGui::EndMenu();
+  }
+  const std::string title = (state_.path.empty() ? state_.scene.name : state_.path.string()) +
+                            (state_.dirty ? " *" : "");
+  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
+  ImGui::TextUnformatted(title.c_str());
+  ImGui::EndMainMenuBar();
+}
+
+void GuiApp::leftPanel() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float top = ImGui::GetFrameHeight();
+  ImGui::SetNextWindowPos({0, top});
+  ImGui::SetNextWindowSize({kGuiPanelWidth, io.DisplaySize.y - top});
+  ImGui::Begin("Pivot", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoTitleBar);
+  if (ImGui::BeginTabBar("modes")) {
+    const std::pair<const char*, GuiMode> tabs[] = {{"Scene", GuiMode::Edit},
+                                                     {"Plan", GuiMode::Plan},
+                                                     {"Debug", GuiMode::Debug},
+                                                     {"Playback", GuiMode::Playback},
+                                                     {"Stats", GuiMode::Stats}};
+    for (const auto& [name, mode] : tabs) {
+      // A script (or a jump from the regrasp list) may switch tabs: select it once.
+      ImGuiTabItemFlags flags = 0;
+      if (auto it = state_.scriptedValues.find(std::string("tab:") + name);
+          it != state_.scriptedValues.end()) {
+        flags = ImGuiTabItemFlags_SetSelected;
+        state_.scriptedValues.erase(it);
+      }
+      const bool open = ImGui::BeginTabItem(name, nullptr, flags);
+      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+      state_.widgets[name] = {a.x, a.y, b.x, b.y};
+      if (!open) continue;
+      state_.mode = mode;
+      switch (mode) {
+        case GuiMode::Edit:
+          scenePanel();
+          break;
+        case GuiMode::Plan:
+          plannerPanel();
+          break;
+        case GuiMode::Debug:
+          debuggerPanel();
+          break;
+        case GuiMode::Playback:
+          playbackPanel();
+          break;
+        case GuiMode::Stats:
+          statsPanel();
+          break;
+      }
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::Separator();
+  if (!state_.status.empty()) ImGui::TextWrapped("%s", state_.status.c_str());
+  ImGui::End();
+}
+
+void GuiApp::scenePanel() {
+  Scene& s = state_.scene;
+  SceneWidget w{*this, panelEditBefore_};
+  if (button("Add box")) {
+    const Scene before = s;
+    Obstacle o;
+    o.name = "box_" + std::to_string(s.obstacles.size() + 1);
+    const Eigen::Vector2d c = floorAt(kGuiPanelWidth + (ImGui::GetIO().DisplaySize.x - kGuiPanelWidth) / 2,
+                                      ImGui::GetIO().DisplaySize.y / 2);
+    o.shape = BoxObstacle{c.x(), c.y(), 1.0, 0.2, 0.0, 1.0};
+    s.obstacles.push_back(o);
+    state_.selection = {Selection::Kind::Obstacle, static_cast<int>(s.obstacles.size()) - 1};
+    edited(before);
+  }
+  ImGui::SameLine();
+  static char meshFile[256] = "assets/meshes/column.obj";
+  if (button("Add mesh")) {
+    const Scene before = s;
+    Obstacle o;
+    o.name = "mesh_" + std::to_string(s.obstacles.size() + 1);
+    MeshObstacle m;
+    m.file = meshFile;
+    if (const auto found = resolveScenePath(s, m.file)) m.resolved = *found;
+    const Eigen::Vector2d c = floorAt(kGuiPanelWidth + (ImGui::GetIO().DisplaySize.x - kGuiPanelWidth) / 2,
+                                      ImGui::GetIO().DisplaySize.y / 2);
+    m.pose = {c.x(), c.y(), 0.0};
+    o.shape = m;
+    s.obstacles.push_back(o);
+    state_.selection = {Selection::Kind::Obstacle, static_cast<int>(s.obstacles.size()) - 1};
+    edited(before);
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputText("##mesh", meshFile, sizeof meshFile);
+
+  // The object list: click to select.
+  if (ImGui::BeginListBox("##objects", {-1, 150})) {
+    auto item = [&](const std::string& label, Selection sel) {
+      if (ImGui::Selectable(label.c_str(), state_.selection == sel)) state_.selection = sel;
+    };
+    item("box at start", {Selection::Kind::Start, -1});
+    item("box at goal", {Selection::Kind::Goal, -1});
+    for (int i = 0; i < static_cast<int>(s.obstacles.size()); ++i)
+      item(s.obstacles[static_cast<std::size_t>(i)].name + "##" + std::to_string(i),
+           {Selection::Kind::Obstacle, i});
+    ImGui::EndListBox();
+  }
+  obstaclePanel();
+
+  if (ImGui::CollapsingHeader("Room, box and robot")) {
+    double bounds[4] = {s.bounds.xmin, s.bounds.ymin, s.bounds.xmax, s.bounds.ymax};
+    if (ImGui::DragScalarN("bounds", ImGuiDataType_Double, bounds, 4, 0.05f)) {
+      s.bounds = {bounds[0], bounds[1], std::max(bounds[2], bounds[0] + 0.5),
+                  std::max(bounds[3], bounds[1] + 0.5)};
+      ++state_.version;
+      afterChange();
+    }
+    w.track();
+    double size[3] = {s.object_sx, s.object_sy, s.object_sz};
+    const double minSide = 0.05;
+    if (ImGui::DragScalarN("box size", ImGuiDataType_Double, size, 3, 0.01f, &minSide)) {
+      s.object_sx = std::max(size[0], minSide);
+      s.object_sy = std::max(size[1], minSide);
+      s.object_sz = std::max(size[2], minSide);
+      ++state_.version;
+      afterChange();
+    }
+    w.track();
+    double foot[2] = {s.robot.depth, s.robot.width};
+    if (ImGui::DragScalarN("robot footprint", ImGuiDataType_Double, foot, 2, 0.01f, &minSide)) {
+      s.robot.depth = std::max(foot[0], minSide);
+      s.robot.width = std::max(foot[1], minSide);
+      ++state_.version;
+      afterChange();
+    }
+    w.track();
+    const double zero = 0.0;
+    if (ImGui::DragScalar("grasp gap", ImGuiDataType_Double, &s.robot.grasp_gap, 0.005f, &zero)) {
+      s.robot.grasp_gap = std::max(s.robot.grasp_gap, 0.0);
+      ++state_.version;
+      afterChange();
+    }
+    w.track();
+  }
+  // What is wrong with the scene, as `pivot check` says it.
+  for (const SceneProblem& p : state_.problems)
+    ImGui::TextColored(p.error ? ImVec4(0.9f, 0.2f, 0.2f, 1) : ImVec4(0.8f, 0.6f, 0.1f, 1),
+                       "%s: %s", p.path.c_str(), p.message.c_str());
+  if (!state_.worldError.empty())
+    ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", state_.worldError.c_str());
+
+  ImGui::Separator();
+  static char saveAs[512] = "";
+  if (saveAs[0] == '\0' && !state_.path.empty())
+    std::snprintf(saveAs, sizeof saveAs, "%s", state_.path.c_str());
+  ImGui::SetNextItemWidth(-90);
+  ImGui::InputText("##saveas", saveAs, sizeof saveAs);
+  ImGui::SameLine();
+  if (button("Save As")) save(saveAs);
+  if (button("Save")) {
+    if (state_.path.empty())
+      state_.status = "save: the scene has no file yet; use Save As";
+    else
+      save();
+  }
+  ImGui::SameLine();
+  if (button("Undo") && state_.history.undo(state_.scene)) {
+    ++state_.version;
+    state_.dirty = true;
+    afterChange();
+  }
+  ImGui::SameLine();
+  if (button("Redo") && state_.history.redo(state_.scene)) {
+    ++state_.version;
+    state_.dirty = true;
+    afterChange();
+  }
+}
+
+void GuiApp::obstaclePanel() {
+  Scene& s = state_.scene;
+  SceneWidget w{*this, panelEditBefore_};
+  const Selection sel = state_.selection;
+  if (sel.kind == Selection::Kind::None) {
+    ImGui::TextDisabled("click an object to edit it");
+    return;
+  }
+  Pose2 p = selectionPose(s, sel);
+  double xy[2] = {p.x, p.y};
+  double yawDeg = p.yaw / kDeg;
+  bool changed = false;
+  if (sel.kind == Selection::Kind::Obstacle) {
+    Obstacle& o = s.obstacles[static_cast<std::size_t>(sel.index)];
+    char name[128];
+    std::snprintf(name, sizeof name, "%s", o.name.c_str());
+    if (ImGui::InputText("name", name, sizeof name)) o.name = name;
+    w.track();
+  }
+  changed |= ImGui::DragScalarN("x, y", ImGuiDataType_Double, xy, 2, 0.01f);
+  w.track();
+  changed |= ImGui::DragScalar("yaw (deg)", ImGuiDataType_Double, &yawDeg, 0.5f);
+  w.track();
+  if (changed) {
+    setSelectionPose(s, sel, {xy[0], xy[1], wrapAngle(yawDeg * kDeg)});
+    ++state_.version;
+    afterChange();
+  }
+  if (sel.kind == Selection::Kind::Obstacle) {
+    Obstacle& o = s.obstacles[static_cast<std::size_t>(sel.index)];
+    if (auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+      double size[3] = {b->sx, b->sy, b->height};
+      const double minSide = 0.02;
+      if (ImGui::DragScalarN("size, height", ImGuiDataType_Double, size, 3, 0.01f, &minSide)) {
+        b->sx = std::max(size[0], minSide);
+        b->sy = std::max(size[1], minSide);
+        b->height = std::max(size[2], minSide);
+        ++state_.version;
+        afterChange();
+      }
+      w.track();
+    } else {
+      auto& m = std::get<MeshObstacle>(o.shape);
+      ImGui::Text("mesh %s", m.file.c_str());
+      const double minScale = 0.01;
+      if (ImGui::DragScalar("scale", ImGuiDataType_Double, &m.scale, 0.01f, &minScale)) {
+        m.scale = std::max(m.scale, minScale);
+        ++state_.version;
+        afterChange();
+      }
+      w.track();
+    }
+    if (button("Duplicate")) {
+      const Scene before = s;
+      Obstacle copy = o;
+      copy.name += "_copy";
+      s.obstacles.push_back(copy);
+      state_.selection = {Selection::Kind::Obstacle, static_cast<int>(s.obstacles.size()) - 1};
+      Pose2 q = selectionPose(s, state_.selection);
+      setSelectionPose(s, state_.selection, {q.x + 0.3, q.y + 0.3, q.yaw});
+      edited(before);
+      return;
+    }
+    ImGui::SameLine();
+    if (button("Delete")) {
+      const Scene before = s;
+      s.obstacles.erase(s.obstacles.begin() + sel.index);
+      state_.selection = {};
+      edited(before);
+      return;
+    }
+  } else {
+    // The box and its grasps: say what collides, in words.
+    const std::string key = sel.kind == Selection::Kind::Start ? "start" : "goal";
+    bool clear = true;
+    for (const SceneProblem& pr : state_.problems)
+      if (pr.path == key) {
+        ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", pr.message.c_str());
+        clear = false;
+      }
+    if (clear && state_.world) {
+      const auto free = freeGrasps(s, *state_.world, p);
+      ImGui::Text("free grasps here: %zu of %zu", free.size(), s.grasps.size());
+    }
+  }
+}
+
+void GuiApp::plannerPanel() {
+  Scene& s = state_.scene;
+  SceneWidget w{*this, panelEditBefore_};
+  static const char* methods[] = {"full", "diffusion-only", "prm-only"};
+  int method = 0;
+  for (int i = 0; i < 3; ++i)
+    if (state_.method == methods[i]) method = i;
+  if (ImGui::Combo("method", &method, methods, 3)) state_.method = methods[method];
+  ImGui::InputScalar("seed", ImGuiDataType_U64, &state_.settings.seed);
+  sliderDouble("time limit (s)", state_.settings.time_limit_s, 1.0, 300.0, "%.0f");
+  const double minRadius = 0.05;
+  if (ImGui::DragScalar("turning radius (m)", ImGuiDataType_Double, &s.planner.turning_radius,
+                        0.01f, &minRadius)) {
+    s.planner.turning_radius = std::max(s.planner.turning_radius, minRadius);
+    ++state_.version;
+    afterChange();
+  }
+  w.track();
+  sliderInt("visibility stop", state_.settings.visibility_stop, 10, 2000);
+
+  const bool running = state_.job.running();
+  if (!running) {
+    if (button("Plan")) startPlanning();
+  } else {
+    if (button("Cancel")) state_.job.cancel();
+    const PlannerProgress p = state_.job.progress();
+    ImGui::Text("%s  %.2f s", phaseName(p.phase), p.elapsed_s);
+    ImGui::Text("walk %d  object %d (critical %d)", p.walk_nodes, p.object_nodes,
+                p.critical_nodes);
+    ImGui::Text("grasp nodes %d  regrasp links %d", p.grasp_nodes, p.regrasp_links);
+  }
+  if (!state_.planMessage.empty()) ImGui::TextWrapped("%s", state_.planMessage.c_str());
+  if (state_.plan && state_.plannedVersion != state_.version)
+    ImGui::TextColored({0.85f, 0.5f, 0.1f, 1}, "the scene changed since: this plan is stale");
+}
+
+void GuiApp::debuggerPanel() {
+  if (!state_.cursor) {
+    ImGui::TextWrapped("Plan first (Plan tab): the debugger steps through the planner's trace.");
+    return;
+  }
+  const RoadmapState& rs = state_.cursor->state();
+  ImGui::Text("event %zu of %zu, phase %s", state_.cursor->count(), state_.events.size(),
+              phaseName(rs.phase));
+  if (const TraceEvent* e = state_.cursor->current()) ImGui::TextWrapped("%s", describeEvent(*e).c_str());
+  ImGui::Separator();
+  ImGui::Text("object roadmap: %d nodes, %d edges, %d components", rs.object.nodeCount(),
+              rs.object.edgeCount(), componentCount(rs.object));
+  for (std::size_t g = 0; g < rs.grasps.size(); ++g)
+    ImGui::TextColored(colour(render::palette::graspColour(static_cast<int>(g))),
+                       "grasp %zu: %d nodes, %d edges", g, rs.grasps[g].nodeCount(),
+                       rs.grasps[g].edgeCount());
+  ImGui::Text("regrasp roadmap: %d nodes, %d links", rs.regrasp.nodeCount(), rs.regrasp.edgeCount());
+
+  ImGui::Separator();
+  auto layer = [&](const char* label, render::Layer l) {
+    bool on = state_.layers.has(l);
+    if (ImGui::Checkbox(label, &on)) state_.layers.set(l, on);
+  };
+  layer("object roadmap", render::Layer::Object);
+  ImGui::SameLine();
+  layer("grasps", render::Layer::Grasps);
+  ImGui::SameLine();
+  layer("regrasp", render::Layer::Regrasp);
+  layer("diffusion", render::Layer::Diffusion);
+  ImGui::SameLine();
+  layer("walking", render::Layer::Walk);
+  ImGui::SameLine();
+  layer("plan", render::Layer::Plan);
+  ImGui::SameLine();
+  layer("legend", render::Layer::Legend);
+  for (std::size_t g = 0; g < rs.grasps.size() && g < 63; ++g) {
+    bool on = state_.layers.showsGrasp(static_cast<int>(g));
+    const std::string label = "grasp " + std::to_string(g);
+    if (g % 4 != 0) ImGui::SameLine();
+    if (ImGui::Checkbox(label.c_str(), &on)) {
+      if (on)
+        state_.layers.grasps |= std::uint64_t{1} << g;
+      else
+        state_.layers.grasps &= ~(std::uint64_t{1} << g);
+    }
+  }
+
+  ImGui::Separator();
+  for (const auto& n : {state_.hovered, state_.picked}) {
+    if (!n) continue;
+    const Roadmap& r = rs.roadmap(n->roadmap);
+    if (n->node >= r.nodeCount()) continue;
+    const RoadmapNode& node = r.node(n->node);
+    ImGui::Text("%s: node %d of the %s roadmap", n == state_.picked ? "picked" : "hovered",
+                n->node, n->roadmap.name().c_str());
+    ImGui::Text("  at %s, %s, component %d, %zu edges", poseText(node.q).c_str(),
+                nodeKindName(node.kind), r.component(n->node), r.incident(n->node).size());
+  }
+}
+
+void GuiApp::playbackPanel() {
+  if (!state_.plan) {
+    ImGui::TextWrapped("Plan first (Plan tab): playback shows the plan's box and robot.");
+    return;
+  }
+  const PlanPlayback clock(*state_.plan);
+  const PlanState ps = clock.at(state_.time);
+  if (ps.segment >= 0) {
+    const PlanSegment& seg = state_.plan->segments[static_cast<std::size_t>(ps.segment)];
+    if (seg.type == PlanSegment::Type::Transfer)
+      ImGui::Text("segment %d: carrying the box with grasp %d", ps.segment, seg.grasp);
+    else
+      ImGui::Text("segment %d: walking from grasp %d to grasp %d", ps.segment, seg.from_grasp,
+                  seg.to_grasp);
+    ImGui::Text("box %s", poseText(ps.object).c_str());
+    ImGui::Text("robot %s", poseText(ps.robot).c_str());
+  }
+  ImGui::Separator();
+  ImGui::Text("Regrasps");
+  int k = 0;
+  for (std::size_t i = 0; i < state_.plan->segments.size(); ++i) {
+    const PlanSegment& seg = state_.plan->segments[i];
+    if (seg.type != PlanSegment::Type::Transit || seg.samples.empty()) continue;
+    ++k;
+    const std::string label = "regrasp " + std::to_string(k) + ": grasp " +
+                              std::to_string(seg.from_grasp) + " to " +
+                              std::to_string(seg.to_grasp) + " at " +
+                              poseText(seg.samples.front().object);
+    if (button(label.c_str())) {
+      state_.time = clock.segmentStart(static_cast<int>(i));
+      state_.playing = false;
+    }
+  }
+  if (k == 0) ImGui::TextDisabled("none: the robot never lets go");
+}
+
+void GuiApp::statsPanel() {
+  if (!state_.plan) {
+    ImGui::TextWrapped("No plan yet.");
+    return;
+  }
+  const Plan& p = *state_.plan;
+  ImGui::Text("status %s, seed %llu, %.2f s", statusName(p.status),
+              static_cast<unsigned long long>(p.seed), p.planning_time_s);
+  ImGui::Text("%d regrasps, %zu segments, %zu trace events", p.regrasps(), p.segments.size(),
+              state_.events.size());
+  if (ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
+    for (auto it = p.stats.begin(); it != p.stats.end(); ++it) {
+      if (it.value().is_object()) {
+        for (auto jt = it.value().begin(); jt != it.value().end(); ++jt) {
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          ImGui::Text("%s.%s", it.key().c_str(), jt.key().c_str());
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(jt.value().dump().c_str());
+        }
+        continue;
+      }
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(it.key().c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(it.value().dump().c_str());
+    }
+    ImGui::EndTable();
+  }
+}
+
+void GuiApp::bottomBar() {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos({kGuiPanelWidth, io.DisplaySize.y - kGuiBottomHeight});
+  ImGui::SetNextWindowSize({io.DisplaySize.x - kGuiPanelWidth, kGuiBottomHeight});
+  ImGui::Begin("bar", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoTitleBar);
+  if (state_.mode == GuiMode::Playback)
+    playbackBar();
+  else if (state_.mode == GuiMode::Debug)
+    timeline();
+  else
+    ImGui::TextDisabled(
+        "drag objects to move them, the round handle to turn them (or Q/E while dragging), "
+        "corners to resize; right drag pans, the wheel zooms; Ctrl+Z undo, Ctrl+S save");
+  if (button("Screenshot")) state_.screenshotRequested = true;
+  ImGui::End();
+}
+
+void GuiApp::timeline() {
+  if (!state_.cursor) {
+    ImGui::TextDisabled("no trace yet");
+    return;
+  }
+  int step = static_cast<int>(state_.cursor->count());
+  ImGui::SetNextItemWidth(-1);
+  if (sliderInt("Step", step, 0, static_cast<int>(state_.events.size())))
+    seek(static_cast<std::size_t>(step));
+  if (button("|<")) seek(0);
+  ImGui::SameLine();
+  if (button("<")) seek(state_.cursor->count() > 0 ? state_.cursor->count() - 1 : 0);
+  ImGui::SameLine();
+  if (button(">")) seek(state_.cursor->count() + 1);
+  ImGui::SameLine();
+  if (button(">|")) seek(state_.events.size());
+  const std::pair<const char*, EventFilter> jumps[] = {{"phase", EventFilter::Phase},
+                                                       {"critical", EventFilter::Critical},
+                                                       {"regrasp link", EventFilter::Regrasp},
+                                                       {"solution", EventFilter::Solution}};
+  for (const auto& [name, filter] : jumps) {
+    ImGui::SameLine();
+    const std::string back = std::string("< ") + name, forward = std::string(name) + " >";
+    if (button(back.c_str())) state_.cursor->previous(filter);
+    ImGui::SameLine();
+    if (button(forward.c_str())) state_.cursor->next(filter);
+  }
+  if (const TraceEvent* e = state_.cursor->current())
+    ImGui::TextUnformatted(describeEvent(*e).c_str());
+}
+
+void GuiApp::playbackBar() {
+  if (!state_.plan) {
+    ImGui::TextDisabled("no plan yet");
+    return;
+  }
+  const double duration = PlanPlayback(*state_.plan).duration();
+  ImGui::SetNextItemWidth(-1);
+  sliderDouble("Time", state_.time, 0.0, duration, "%.1f s");
+  if (button(state_.playing ? "Pause" : "Play")) state_.playing = !state_.playing;
+  ImGui::SameLine();
+  if (button("Rewind")) state_.time = 0.0;
+  ImGui::SameLine();
+  ImGui::Checkbox("loop", &state_.loop);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(200);
+  sliderDouble("speed", state_.speed, 0.25, 16.0, "%.2fx");
+  ImGui::SameLine();
+  ImGui::Text("%.1f / %.1f s", state_.time, duration);
+}
+
+void GuiApp::modals() {
+  // Quitting or opening another scene with unsaved edits asks first.
+  if ((state_.quitRequested || state_.openRequested) && !ImGui::IsPopupOpen("Unsaved changes")) {
+    if (state_.openRequested && !state_.openRequested->empty() && !state_.dirty) {
+      open(*state_.openRequested);
+      state_.openRequested.reset();
+    } else if (state_.quitRequested && !state_.dirty) {
+      state_.quit = true;
+    } else if (state_.openRequested && state_.openRequested->empty()) {
+      ImGui::OpenPopup("Open scene");
+    } else {
+      ImGui::OpenPopup("Unsaved changes");
+    }
+  }
+  if (ImGui::BeginPopupModal("Open scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    static char file[512] = "scenes/two_passages.json";
+    ImGui::InputText("file", file, sizeof file);
+    if (button("Open")) {
+      state_.openRequested = std::filesystem::path(file);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (button("Cancel##open")) {
+      state_.openRequested.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", state_.scene.name.c_str());
+    const bool canSave = !state_.path.empty();
+    auto proceed = [&] {
+      if (state_.quitRequested) state_.quit = true;
+      if (state_.openRequested && !state_.openRequested->empty()) open(*state_.openRequested);
+      state_.openRequested.reset();
+      state_.quitRequested = false;
+      ImGui::CloseCurrentPopup();
+    };
+    if (canSave && button("Save and continue")) {
+      if (save()) proceed();
+    }
+    ImGui::SameLine();
+    if (button("Discard")) {
+      state_.dirty = false;
+      if (state_.openRequested && state_.openRequested->empty()) {
+        ImGui::CloseCurrentPopup();  // the file is asked for next
+      } else {
+        proceed();
+      }
+    }
+    ImGui::SameLine();
+    if (button("Cancel##unsaved")) {
+      state_.quitRequested = false;
+      state_.openRequested.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace pivot::app

@@ -1,0 +1,431 @@
+#include "GuiRunners.h"
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <thread>
+
+#include "Command.h"
+#include "GuiApp.h"
+#include "GuiKeys.h"
+#include "GuiScript.h"
+#include "render/EglContext.h"
+#include "render/GlfwWindow.h"
+#include "render/ImageCompare.h"
+#include "render/Png.h"
+
+namespace pivot::app {
+namespace {
+
+// One ImGui context for one GUI run; the GUI is the only user of ImGui's global context.
+struct ImGuiSession {
+  ImGuiSession() {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini: the same layout every time
+    ImGui::StyleColorsLight();
+    ImGui::GetStyle().WindowRounding = 0.0f;
+  }
+  ~ImGuiSession() { ImGui::DestroyContext(); }
+};
+
+bool writeScreenshot(GuiState& state, const render::Image& image, std::ostream& err) {
+  const std::filesystem::path file =
+      state.screenshotFolder / ("pivot-screenshot-" + std::to_string(++state.screenshots) + ".png");
+  const render::Status s = render::writePng(image, file);
+  state.status = s.ok() ? "wrote " + file.string() : s.message;
+  if (!s.ok()) err << "pivot gui: " << s.message << "\n";
+  return s.ok();
+}
+
+}  // namespace
+
+int runDesktopGui(const std::filesystem::path& scene, render::Size size, int frames,
+                  std::ostream& err) {
+  std::unique_ptr<render::GlfwWindow> window;
+  if (render::Status s = render::GlfwWindow::create("Pivot", size, window); !s.ok()) {
+    err << "pivot gui: " << s.message
+        << "; without a display, use --headless (EGL) or run under xvfb-run\n";
+    return s.code == render::Status::Code::NoDisplay ? kNoDisplay : kBadInput;
+  }
+  ImGuiSession session;
+  ImGui_ImplGlfw_InitForOpenGL(window->handle(), true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  int status = kOk;
+  {
+    std::unique_ptr<GuiApp> app;
+    try {
+      app = std::make_unique<GuiApp>(*window, scene);
+    } catch (const InputError& e) {
+      err << e.what() << "\n";
+      status = kBadInput;
+    }
+    auto last = std::chrono::steady_clock::now();
+    for (int frame = 0; app && !app->state().quit && (frames <= 0 || frame < frames); ++frame) {
+      glfwPollEvents();
+      if (window->shouldClose()) {
+        glfwSetWindowShouldClose(window->handle(), GLFW_FALSE);
+        app->state().quitRequested = true;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      const double dt = std::chrono::duration<double>(now - last).count();
+      last = now;
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      app->buildUi(dt);
+      if (render::Status s = app->drawViewport(); !s.ok()) app->state().status = s.message;
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (app->state().screenshotRequested) {
+        app->state().screenshotRequested = false;
+        render::Image image;
+        if (window->readPixels(image).ok()) writeScreenshot(app->state(), image, err);
+      }
+      window->swapBuffers();
+    }
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  return status;
+}
+
+namespace {
+
+// Synthetic input for one frame of a headless run.
+struct InputFrame {
+  Eigen::Vector2d mouse = {-1, -1};  ///< pixels; negative: outside the window
+  bool leftDown = false;
+  int key = 0;
+  bool ctrl = false, shift = false, alt = false;
+};
+
+class HeadlessRun {
+ public:
+  HeadlessRun(GuiApp& app, render::EglContext& context, const Script& script,
+              std::filesystem::path out, std::ostream& log, std::ostream& err)
+      : app_(app), context_(context), script_(script), out_(std::move(out)), log_(log),
+        err_(err) {}
+
+  int run();
+
+ private:
+  // Runs frames with these inputs, one each; false when a frame could not be drawn.
+  bool frames(const std::vector<InputFrame>& inputs);
+  bool frame(const InputFrame& input);
+  int fail(const ScriptAction& a, const std::string& why) {
+    err_ << script_.file.string() << ": " << a.where << ": " << why << "\n";
+    return 1;
+  }
+  int expect(const ScriptAction& a);
+  Eigen::Vector2d pixel(const Eigen::Vector2d& floor) const {
+    return app_.pixelOf(floor.x(), floor.y());
+  }
+
+  GuiApp& app_;
+  render::EglContext& context_;
+  const Script& script_;
+  std::filesystem::path out_;
+  std::ostream& log_;
+  std::ostream& err_;
+  Eigen::Vector2d mouse_ = {-1, -1};
+  render::Image lastPicture_;
+};
+
+bool HeadlessRun::frame(const InputFrame& input) {
+  ImGuiIO& io = ImGui::GetIO();
+  const render::Size size = context_.size();
+  io.DisplaySize = ImVec2(static_cast<float>(size.width), static_cast<float>(size.height));
+  io.DeltaTime = 1.0f / 60.0f;
+  io.MousePos = input.mouse.x() < 0 ? ImVec2(-FLT_MAX, -FLT_MAX)
+                                    : ImVec2(static_cast<float>(input.mouse.x()),
+                                             static_cast<float>(input.mouse.y()));
+  io.MouseDown[0] = input.leftDown;
+  for (bool& k : io.KeysDown) k = false;
+  if (input.key != 0) io.KeysDown[input.key] = true;
+  io.KeyCtrl = input.ctrl;
+  io.KeyShift = input.shift;
+  io.KeyAlt = input.alt;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  app_.buildUi(1.0 / 60.0);
+  render::Status s = app_.drawViewport();
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (s.ok()) s = context_.readPixels(lastPicture_);
+  if (!s.ok()) {
+    err_ << "pivot gui: " << s.message << "\n";
+    return false;
+  }
+  if (app_.state().screenshotRequested) {
+    app_.state().screenshotRequested = false;
+    writeScreenshot(app_.state(), lastPicture_, err_);
+  }
+  return true;
+}
+
+bool HeadlessRun::frames(const std::vector<InputFrame>& inputs) {
+  for (const InputFrame& f : inputs) {
+    if (!frame(f)) return false;
+    mouse_ = f.mouse;
+  }
+  return true;
+}
+
+int HeadlessRun::run() {
+  if (!frames({InputFrame{}, InputFrame{}})) return 1;  // lay the widgets out once
+  for (const ScriptAction& a : script_.actions) {
+    InputFrame rest;
+    rest.mouse = mouse_;
+    switch (a.kind) {
+      case ScriptAction::Kind::Open:
+        if (!app_.open(a.text)) return fail(a, app_.state().status);
+        if (!frames({rest, rest})) return 1;
+        break;
+      case ScriptAction::Kind::Save:
+        if (!app_.save(a.text)) return fail(a, app_.state().status);
+        break;
+      case ScriptAction::Kind::Press: {
+        const auto& widgets = app_.state().widgets;
+        const auto it = widgets.find(a.text);
+        if (it == widgets.end()) {
+          std::string known;
+          for (const auto& [label, rect] : widgets) known += (known.empty() ? "" : ", ") + label;
+          return fail(a, "no button \"" + a.text + "\" on screen; there are: " + known);
+        }
+        InputFrame at;
+        at.mouse = {(it->second.x0 + it->second.x1) / 2.0, (it->second.y0 + it->second.y1) / 2.0};
+        InputFrame down = at;
+        down.leftDown = true;
+        if (!frames({at, down, at, at})) return 1;
+        break;
+      }
+      case ScriptAction::Kind::Drag:
+      case ScriptAction::Kind::Click: {
+        std::vector<InputFrame> inputs;
+        const Eigen::Vector2d a0 = pixel(a.from), a1 = pixel(a.to);
+        InputFrame f;
+        f.mouse = a0;
+        inputs.push_back(f);
+        f.leftDown = true;
+        inputs.push_back(f);
+        constexpr int kSteps = 12;
+        if (a.kind == ScriptAction::Kind::Drag)
+          for (int k = 1; k <= kSteps; ++k) {
+            f.mouse = a0 + (a1 - a0) * (static_cast<double>(k) / kSteps);
+            inputs.push_back(f);
+          }
+        f.leftDown = false;
+        inputs.push_back(f);
+        inputs.push_back(f);
+        if (!frames(inputs)) return 1;
+        break;
+      }
+      case ScriptAction::Kind::Set:
+        app_.state().scriptedValues[a.text] = a.value;
+        if (!frames({rest, rest})) return 1;
+        break;
+      case ScriptAction::Kind::Key: {
+        const KeyChord chord = *parseKeyChord(a.text);
+        InputFrame f = rest;
+        f.ctrl = chord.ctrl;
+        f.shift = chord.shift;
+        f.alt = chord.alt;
+        InputFrame down = f;
+        down.key = chord.key;
+        if (!frames({f, down, f, rest})) return 1;
+        break;
+      }
+      case ScriptAction::Kind::Wait:
+        for (int k = 0; k < static_cast<int>(a.value); ++k)
+          if (!frame(rest)) return 1;
+        break;
+      case ScriptAction::Kind::WaitPlanner: {
+        const auto start = std::chrono::steady_clock::now();
+        while (app_.state().job.running() || app_.state().planMessage == "planning...") {
+          if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+              a.value)
+            return fail(a, "the planner is still running after " + std::to_string(a.value) + " s");
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          if (!frame(rest)) return 1;
+        }
+        if (!frames({rest, rest})) return 1;
+        break;
+      }
+      case ScriptAction::Kind::Snapshot: {
+        if (!frame(rest)) return 1;
+        std::filesystem::create_directories(out_);
+        const std::filesystem::path file = out_ / (a.text + ".png");
+        if (render::Status s = render::writePng(lastPicture_, file); !s.ok())
+          return fail(a, s.message);
+        log_ << "snapshot " << file.string() << "\n";
+        break;
+      }
+      case ScriptAction::Kind::Expect:
+        if (int code = expect(a); code != 0) return code;
+        break;
+    }
+  }
+  return 0;
+}
+
+int HeadlessRun::expect(const ScriptAction& a) {
+  const GuiState& s = app_.state();
+  const JsonReader r(a.expect, script_.file.string(), a.where);
+  if (auto name = r.find("obstacle")) {
+    const std::string wanted = name->string();
+    const Obstacle* found = nullptr;
+    for (const Obstacle& o : s.scene.obstacles)
+      if (o.name == wanted) found = &o;
+    if (found == nullptr) return fail(a, "no obstacle named \"" + wanted + "\"");
+    const double tolerance = r.find("tolerance") ? r.at("tolerance").positive() : 0.01;
+    if (auto c = r.find("center")) {
+      const double x = c->at(std::size_t{0}).number(), y = c->at(std::size_t{1}).number();
+      double cx = 0, cy = 0;
+      if (const auto* b = std::get_if<BoxObstacle>(&found->shape)) {
+        cx = b->cx;
+        cy = b->cy;
+      } else {
+        cx = std::get<MeshObstacle>(found->shape).pose.x;
+        cy = std::get<MeshObstacle>(found->shape).pose.y;
+      }
+      if (std::hypot(cx - x, cy - y) > tolerance)
+        return fail(a, "obstacle \"" + wanted + "\" is at (" + std::to_string(cx) + ", " +
+                           std::to_string(cy) + "), expected (" + std::to_string(x) + ", " +
+                           std::to_string(y) + ") within " + std::to_string(tolerance) + " m");
+    }
+  }
+  if (auto d = r.find("dirty"))
+    if (d->boolean() != s.dirty)
+      return fail(a, std::string("the scene is ") + (s.dirty ? "" : "not ") + "marked changed");
+  if (auto n = r.find("obstacles"))
+    if (n->integer() != static_cast<std::int64_t>(s.scene.obstacles.size()))
+      return fail(a, "the scene has " + std::to_string(s.scene.obstacles.size()) + " obstacles");
+  if (auto p = r.find("plan")) {
+    const std::string want = p->string();
+    const std::string got = !s.plan ? "none" : s.plannedVersion != s.version ? "stale" : "solved";
+    if (want != got) return fail(a, "the plan is " + got + ", expected " + want);
+  }
+  if (auto g = r.find("regrasps")) {
+    if (!s.plan) return fail(a, "there is no plan");
+    if (g->integer() != s.plan->regrasps())
+      return fail(a, "the plan has " + std::to_string(s.plan->regrasps()) + " regrasps");
+  }
+  if (auto c = r.find("cancelled_within_s")) {
+    const auto latency = s.job.cancelLatency();
+    if (!latency) return fail(a, "the planner was not cancelled");
+    if (*latency > c->positive())
+      return fail(a, "the planner stopped " + std::to_string(*latency) + " s after Cancel");
+    log_ << "cancel latency " << *latency * 1000.0 << " ms\n";
+  }
+  if (auto e = r.find("event")) {
+    const TraceEvent* ev = s.cursor ? s.cursor->current() : nullptr;
+    const std::string got = ev == nullptr                              ? "none"
+                            : ev->type == TraceEvent::Type::Node       ? nodeKindName(ev->kind)
+                            : ev->type == TraceEvent::Type::Regrasp    ? "regrasp"
+                            : ev->type == TraceEvent::Type::Solution   ? "solution"
+                            : ev->type == TraceEvent::Type::Phase      ? "phase"
+                                                                       : "edge";
+    if (got != e->string()) return fail(a, "the current event is " + got);
+  }
+  if (auto t = r.find("playback_time")) {
+    const double lo = t->at(std::size_t{0}).number(), hi = t->at(std::size_t{1}).number();
+    if (s.time < lo || s.time > hi)
+      return fail(a, "the playback time is " + std::to_string(s.time) + " s");
+  }
+  if (auto g = r.find("golden")) {
+    const std::string name = r.at("snapshot").string();
+    render::Image expected, actual;
+    if (!render::readPng(out_ / (name + ".png"), actual).ok())
+      return fail(a, "no snapshot \"" + name + "\" was taken");
+    const std::filesystem::path golden = g->string();
+    if (std::getenv("PIVOT_UPDATE_GOLDENS") != nullptr) {
+      render::writePng(actual, golden);
+      log_ << "updated " << golden.string() << "\n";
+    } else {
+      if (render::Status st = render::readPng(golden, expected); !st.ok())
+        return fail(a, st.message + " (write it with PIVOT_UPDATE_GOLDENS=1)");
+      const render::ImageDifference d = render::compareImages(actual, expected, 5);
+      if (!render::matchesGolden(d)) {
+        render::writePng(d.diff, out_ / (name + ".diff.png"));
+        return fail(a, "snapshot \"" + name + "\" differs from " + golden.string() + ": " +
+                           std::to_string(d.failing) + " pixels off by more than 5/255, mean " +
+                           std::to_string(d.meanChannel) + "/255; diff in " +
+                           (out_ / (name + ".diff.png")).string());
+      }
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int runHeadlessGui(const std::filesystem::path& scene, const std::filesystem::path& scriptFile,
+                   const std::filesystem::path& out, render::Size size, std::ostream& log,
+                   std::ostream& err) {
+  Script script;
+  try {
+    script = loadScript(scriptFile);
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
+    return kBadInput;
+  }
+  std::unique_ptr<render::EglContext> context;
+  if (render::Status s = render::EglContext::create(size, context); !s.ok()) {
+    err << "pivot gui: " << s.message << "\n";
+    return s.code == render::Status::Code::NoDisplay ? kNoDisplay : kBadInput;
+  }
+  ImGuiSession session;
+  ImGuiIO& io = ImGui::GetIO();
+  // The GLFW back end's key indices, so shortcuts read the same keys as in a window.
+  io.KeyMap[ImGuiKey_Tab] = keys::kTab;
+  io.KeyMap[ImGuiKey_LeftArrow] = keys::kLeft;
+  io.KeyMap[ImGuiKey_RightArrow] = keys::kRight;
+  io.KeyMap[ImGuiKey_UpArrow] = keys::kUp;
+  io.KeyMap[ImGuiKey_DownArrow] = keys::kDown;
+  io.KeyMap[ImGuiKey_PageUp] = keys::kPageUp;
+  io.KeyMap[ImGuiKey_PageDown] = keys::kPageDown;
+  io.KeyMap[ImGuiKey_Home] = keys::kHome;
+  io.KeyMap[ImGuiKey_End] = keys::kEnd;
+  io.KeyMap[ImGuiKey_Insert] = keys::kInsert;
+  io.KeyMap[ImGuiKey_Delete] = keys::kDelete;
+  io.KeyMap[ImGuiKey_Backspace] = keys::kBackspace;
+  io.KeyMap[ImGuiKey_Space] = keys::kSpace;
+  io.KeyMap[ImGuiKey_Enter] = keys::kEnter;
+  io.KeyMap[ImGuiKey_Escape] = keys::kEscape;
+  io.KeyMap[ImGuiKey_A] = keys::kA;
+  io.KeyMap[ImGuiKey_C] = keys::kC;
+  io.KeyMap[ImGuiKey_V] = keys::kV;
+  io.KeyMap[ImGuiKey_X] = keys::kX;
+  io.KeyMap[ImGuiKey_Y] = keys::kY;
+  io.KeyMap[ImGuiKey_Z] = keys::kZ;
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    err << "pivot gui: Dear ImGui's OpenGL 3 back end cannot start\n";
+    return kBadInput;
+  }
+  int code = 0;
+  {
+    std::unique_ptr<GuiApp> app;
+    try {
+      app = std::make_unique<GuiApp>(*context, scene);
+    } catch (const InputError& e) {
+      err << e.what() << "\n";
+      code = kBadInput;
+    }
+    if (app) {
+      app->state().screenshotFolder = out;
+      code = HeadlessRun(*app, *context, script, out, log, err).run();
+    }
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  return code;
+}
+
+}  // namespace pivot::app
