@@ -49,6 +49,18 @@ target_compile_definitions(pivot_window_tests PRIVATE
 add_test(NAME window_tests_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:pivot_window_tests>)
 
+# The GUI: scripted runs offscreen (EGL), and the real window under Xvfb.
+foreach(script edit_drag_save undo_redo debugger cancel)
+  add_test(NAME gui_script_${script}
+    COMMAND $<TARGET_FILE:pivot> gui --headless --size 1024x700
+            --script ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.json
+            --out gui_output/${script} ${PROJECT_SOURCE_DIR}/scenes/two_passages.json
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+add_test(NAME gui_window_smoke_under_xvfb
+  COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+          $<TARGET_FILE:pivot> gui --frames 120 ${PROJECT_SOURCE_DIR}/scenes/two_passages.json)
+
 # Our implementations checked against well-known reference implementations.
 add_executable(pivot_oracle_tests
   oracle/ReedsSheppOmplTest.cpp

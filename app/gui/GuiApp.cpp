@@ -417,6 +417,28 @@ void GuiApp::buildOverlay(render::DrawList& out) const {
   }
   if (state_.mode == GuiMode::Debug && state_.cursor) {
     const RoadmapState& rs = state_.cursor->state();
+    // The latest event: its node ringed, its edge or regrasp link drawn over the rest.
+    if (const TraceEvent* e = state_.cursor->current()) {
+      const render::Rgba mark{0.05f, 0.05f, 0.05f, 1.0f};
+      if (e->type == TraceEvent::Type::Node) {
+        const render::RoadmapGeometry g(state_.scene, e->roadmap, state_.header.turning_radius);
+        const Pose2 p = g.nodePoint(e->q);
+        out.marker(p.x, p.y, 0.06, render::MarkerShape::Ring, 20, mark);
+      } else if (e->type == TraceEvent::Type::Edge || e->type == TraceEvent::Type::Regrasp) {
+        const render::RoadmapGeometry g(state_.scene, e->roadmap, state_.header.turning_radius);
+        const Roadmap& r = rs.roadmap(e->roadmap);
+        if (e->id >= 0 && e->id < r.edgeCount()) {
+          const auto points = render::sampleCurve(g.edgeCurve(
+              r, e->id,
+              e->roadmap.kind == RoadmapRef::Kind::Regrasp
+                  ? std::span<const PlanarPath>(rs.regraspWalks)
+                  : std::span<const PlanarPath>()));
+          for (std::size_t i = 1; i < points.size(); ++i)
+            out.line({points[i - 1].x, points[i - 1].y, 0.04}, {points[i].x, points[i].y, 0.04},
+                     mark);
+        }
+      }
+    }
     for (const auto& n : {state_.hovered, state_.picked}) {
       if (!n) continue;
       const render::RoadmapGeometry g(state_.scene, n->roadmap, state_.header.turning_radius);

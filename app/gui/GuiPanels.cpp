@@ -675,10 +675,10 @@ void GuiApp::playbackBar() {
   ImGui::SameLine();
   ImGui::Checkbox("loop", &state_.loop);
   ImGui::SameLine();
+  ImGui::Text("%.1f / %.1f s", state_.time, duration);
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(200);
   sliderDouble("speed", state_.speed, 0.25, 16.0, "%.2fx");
-  ImGui::SameLine();
-  ImGui::Text("%.1f / %.1f s", state_.time, duration);
 }
 
 void GuiApp::modals() {

@@ -345,7 +345,8 @@ int HeadlessRun::expect(const ScriptAction& a) {
     render::Image expected, actual;
     if (!render::readPng(out_ / (name + ".png"), actual).ok())
       return fail(a, "no snapshot \"" + name + "\" was taken");
-    const std::filesystem::path golden = g->string();
+    // Goldens are named relative to the script, so a script and its pictures travel together.
+    const std::filesystem::path golden = script_.file.parent_path() / g->string();
     if (std::getenv("PIVOT_UPDATE_GOLDENS") != nullptr) {
       render::writePng(actual, golden);
       log_ << "updated " << golden.string() << "\n";
