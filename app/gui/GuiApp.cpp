@@ -8,6 +8,7 @@
 
 #include "EditGeometry.h"
 #include "GuiKeys.h"
+#include "collision/Assembly.h"
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
 #include "render/Palette.h"
@@ -283,6 +284,14 @@ void GuiApp::viewportInput() {
 
   state_.hovered.reset();
   if (!overUi && (state_.mode == GuiMode::Debug)) state_.hovered = nodeNear(mx, my);
+  if (state_.hovered && state_.cursor) {
+    const Roadmap& r = state_.cursor->state().roadmap(state_.hovered->roadmap);
+    const RoadmapNode& n = r.node(state_.hovered->node);
+    ImGui::SetTooltip("%s roadmap, node %d: %s\n(%.2f, %.2f, %.1f deg)\ncomponent %d",
+                      state_.hovered->roadmap.name().c_str(), state_.hovered->node,
+                      nodeKindName(n.kind), n.q.x, n.q.y, n.q.yaw * 180.0 / std::numbers::pi,
+                      r.component(state_.hovered->node));
+  }
 
   // Left button: pick a node (debugger) or pick and drag a scene object (editor).
   if (!overUi && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && drag_.mode == Drag::Mode::None) {
@@ -400,6 +409,19 @@ void GuiApp::buildOverlay(render::DrawList& out) const {
       outline(state_.scene.start, state_.scene.object_sx + 0.04, state_.scene.object_sy + 0.04, red);
     if (p.path == "goal")
       outline(state_.scene.goal, state_.scene.object_sx + 0.04, state_.scene.object_sy + 0.04, red);
+  }
+  const bool boxPicked = state_.selection.kind == Selection::Kind::Start ||
+                         state_.selection.kind == Selection::Kind::Goal;
+  if (state_.mode == GuiMode::Edit && boxPicked && state_.world) {
+    // The robot at every grasp of the picked box: green where it is free, red where it hits.
+    const Pose2 object = selectionPose(state_.scene, state_.selection);
+    const Rect f = holdingFootprint(state_.scene.robot);
+    for (int g = 0; g < static_cast<int>(state_.scene.grasps.size()); ++g) {
+      const bool free =
+          state_.world->obstaclesHit(holdingRobotAssembly(state_.scene, g), object).empty();
+      outline(compose(robotPoseForGrasp(state_.scene, object, g), f.center), f.sx, f.sy,
+              free ? render::Rgba{0.15f, 0.65f, 0.25f, 1.0f} : red);
+    }
   }
   if (state_.mode == GuiMode::Edit && state_.selection.kind != Selection::Kind::None) {
     const Pose2 p = selectionPose(state_.scene, state_.selection);

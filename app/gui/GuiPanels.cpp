@@ -10,6 +10,7 @@
 #include "EditGeometry.h"
 #include "GuiApp.h"
 #include "GuiKeys.h"
+#include "collision/Assembly.h"
 #include "PlannerOptions.h"
 #include "render/Palette.h"
 #include "scene/SceneJson.h"
@@ -440,10 +441,19 @@ void GuiApp::obstaclePanel() {
         ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", pr.message.c_str());
         clear = false;
       }
-    if (clear && state_.world) {
-      const auto free = freeGrasps(s, *state_.world, p);
-      ImGui::Text("free grasps here: %zu of %zu", free.size(), s.grasps.size());
-    }
+    if (clear) ImGui::TextColored({0.2f, 0.6f, 0.2f, 1}, "the box is free here");
+    // Each grasp's robot, free or not, and what it hits (outlined green or red in the view).
+    if (state_.world)
+      for (int g = 0; g < static_cast<int>(s.grasps.size()); ++g) {
+        const auto hits = state_.world->obstaclesHit(holdingRobotAssembly(s, g), p);
+        if (hits.empty()) {
+          ImGui::Text("grasp %d: the robot is free", g);
+          continue;
+        }
+        std::string names;
+        for (const std::string& h : hits) names += (names.empty() ? "" : ", ") + h;
+        ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "grasp %d: the robot hits %s", g, names.c_str());
+      }
   }
 }
 
@@ -623,9 +633,13 @@ void GuiApp::bottomBar() {
   else if (state_.mode == GuiMode::Debug)
     timeline();
   else
-    ImGui::TextDisabled(
-        "drag objects to move them, the round handle to turn them (or Q/E while dragging), "
-        "corners to resize; right drag pans, the wheel zooms; Ctrl+Z undo, Ctrl+S save");
+  {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped(
+        "Drag objects to move them, the round handle to turn them (or Q/E while dragging), "
+        "corners to resize; right drag pans, the wheel zooms; Ctrl+Z undo, Ctrl+S save.");
+    ImGui::PopStyleColor();
+  }
   if (button("Screenshot")) state_.screenshotRequested = true;
   ImGui::End();
 }
