@@ -61,6 +61,16 @@ Eigen::VectorXd standingConfiguration(const RobotModel& model) {
       .cwiseMin(model.upperLimits());
 }
 
+Eigen::VectorXd configurationByName(const RobotModel& model, const std::vector<std::string>& names,
+                                    const Eigen::VectorXd& values, const Eigen::VectorXd& fallback) {
+  Eigen::VectorXd q = fallback;
+  const auto& ours = model.jointNames();
+  for (std::size_t i = 0; i < names.size() && static_cast<Eigen::Index>(i) < values.size(); ++i)
+    for (std::size_t k = 0; k < ours.size(); ++k)
+      if (ours[k] == names[i]) q[static_cast<Eigen::Index>(k)] = values[static_cast<Eigen::Index>(i)];
+  return q;
+}
+
 Eigen::Isometry3d standingBase(const RobotModel& model, const Eigen::VectorXd& q,
                                const Pose2& floor) {
   Eigen::Isometry3d place = Eigen::Isometry3d::Identity();

@@ -30,6 +30,11 @@ class RobotGeometry {
 /// when the model has HRP-2's joints, otherwise every joint at 0 (clamped into its limits).
 Eigen::VectorXd standingConfiguration(const RobotModel& model);
 
+/// A configuration in the model's order from values listed under `names` (a motion file's
+/// joint_names); joints it does not list keep `fallback`'s values.
+Eigen::VectorXd configurationByName(const RobotModel& model, const std::vector<std::string>& names,
+                                    const Eigen::VectorXd& values, const Eigen::VectorXd& fallback);
+
 /// The root link's world pose that stands the robot at `floor` (x, y, yaw) with configuration
 /// q: its sole frames (`left_sole`, `right_sole`, when it has them) on the floor and centred on
 /// the floor pose; otherwise the root at the floor pose itself.

@@ -128,7 +128,7 @@ void buildRegraspMarkers(const Plan& plan, DrawList& out) {
 }
 
 void buildBoxes(const Scene& scene, const Plan* plan, const PlanState* state,
-                const CameraView& camera, DrawList& out) {
+                const CameraView& camera, DrawList& out, const Eigen::Isometry3d* boxPose) {
   const double px = camera.metersPerPixel;
   const double sx = scene.object_sx, sy = scene.object_sy, sz = scene.object_sz;
   out.rect(scene.goal, sx, sy, palette::kGoalBox, kGoalZ);
@@ -144,6 +144,10 @@ void buildBoxes(const Scene& scene, const Plan* plan, const PlanState* state,
       }
   if (lastGrasp >= 0) addSupportEdge(scene, scene.goal, lastGrasp, kSupportEdgePx * px, out);
 
+  if (boxPose != nullptr) {
+    out.box(*boxPose, {sx, sy, sz}, palette::kStartBox);
+    return;
+  }
   Pose2 box = scene.start;
   int grasp = firstGrasp;
   if (state != nullptr && state->segment >= 0) {

@@ -26,9 +26,11 @@ void buildRegraspMarkers(const Plan& plan, DrawList& out);
 
 /// The box at goal (a ghost with its outline) and the box itself: at start, or where `state`
 /// has it, solid, with its supporting edge marked when it is held (or, at start and goal, when
-/// `plan` says which grasp takes it there).
+/// `plan` says which grasp takes it there). With `boxPose` (the box's centre, tilted while
+/// pivoting) the box is drawn there instead.
 void buildBoxes(const Scene& scene, const Plan* plan, const PlanState* state,
-                const CameraView& camera, DrawList& out);
+                const CameraView& camera, DrawList& out,
+                const Eigen::Isometry3d* boxPose = nullptr);
 
 /// The robot's walking footprint at `robot`, for pictures without a robot model.
 void buildRobotFootprint(const Scene& scene, const Pose2& robot, const CameraView& camera,

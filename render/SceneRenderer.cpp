@@ -365,7 +365,8 @@ Status SceneRenderer::draw(RenderContext& context, const CameraView& camera, con
   if (f.plan != nullptr && f.time) state = PlanPlayback(*f.plan).at(*f.time);
   DrawList perFrame;
   if (f.layers.has(Layer::Boxes))
-    buildBoxes(*f.scene, f.plan, state ? &*state : nullptr, camera, perFrame);
+    buildBoxes(*f.scene, f.plan, state ? &*state : nullptr, camera, perFrame,
+               f.box ? &*f.box : nullptr);
   if (f.layers.has(Layer::Robot)) {
     if (f.robot != nullptr)
       perFrame.triangles.insert(perFrame.triangles.end(), f.robot->triangles.begin(),

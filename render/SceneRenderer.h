@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -37,6 +38,9 @@ struct Frame {
   std::optional<double> time;
   /// The robot's body at its configuration (triangles), drawn instead of its footprint.
   const DrawList* robot = nullptr;
+  /// The box's full pose (a whole-body motion's frame, tilted while pivoting), drawn instead of
+  /// the flat box at start or at the playback time.
+  std::optional<Eigen::Isometry3d> box;
   /// Lines and markers drawn over everything, e.g. the GUI's handles and selected node.
   const DrawList* highlight = nullptr;
   LayerSet layers = LayerSet::defaults();
