@@ -45,8 +45,8 @@ class RoadmapGeometry {
   const DrawList& drawing() const { return drawing_; }
   /// Markers of diffusion nodes (a layer of their own).
   const DrawList& diffusion() const { return diffusion_; }
-  /// How many vertices were already on the GPU-side copy's prefix before the last sync changed
-  /// anything: the caller uploads from there (or all when the sync started over).
+  /// False when the last sync started over (another roadmap): the GPU copy must be replaced,
+  /// not just extended.
   bool appendedOnly() const { return appendedOnly_; }
 
   /// Where a node is drawn: its marker's floor point.
