@@ -14,6 +14,7 @@ add_executable(pivot
   gui/GuiScript.cpp
   gui/PlannerJob.cpp
   gui/SceneHistory.cpp
+  commands/MotionCommand.cpp
   commands/PlanCommand.cpp
   commands/RenderCommand.cpp
   commands/SteerCommand.cpp

@@ -22,6 +22,7 @@ void addBenchCommand(CLI::App& app, CommandRun& run);
 void addCheckCommand(CLI::App& app, CommandRun& run);
 void addDemoCommand(CLI::App& app, CommandRun& run);
 void addGuiCommand(CLI::App& app, CommandRun& run);
+void addMotionCommand(CLI::App& app, CommandRun& run);
 void addPlanCommand(CLI::App& app, CommandRun& run);
 void addRenderCommand(CLI::App& app, CommandRun& run);
 void addSteerCommand(CLI::App& app, CommandRun& run);

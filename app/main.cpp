@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
 
   CommandRun run;
   for (AddCommand add : {addDemoCommand, addCheckCommand, addPlanCommand, addBenchCommand,
-                         addSteerCommand, addValidateCommand, addRenderCommand, addGuiCommand})
+                         addSteerCommand, addValidateCommand, addRenderCommand, addGuiCommand,
+                         addMotionCommand})
     add(app, run);
 
   try {

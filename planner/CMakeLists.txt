@@ -31,6 +31,11 @@ add_library(pivot_planner
   optimize/PlanningRun.cpp
   motion/PivotingSequence.cpp
   motion/ZmpPreviewControl.cpp
+  motion/FootstepPlanner.cpp
+  motion/WholeBodyIk.cpp
+  motion/MotionJson.cpp
+  motion/MotionCheck.cpp
+  motion/MotionGenerator.cpp
   robot/RobotModel.cpp
   robot/Kinematics.cpp
   robot/Hrp2.cpp

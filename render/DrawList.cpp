@@ -8,9 +8,16 @@ namespace pivot::render {
 namespace {
 
 Vertex vertex(const Eigen::Vector3d& p, const Eigen::Vector3d& n, Rgba c) {
-  return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
-          static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()),
-          c.r, c.g, c.b, c.a};
+  return {static_cast<float>(p.x()),
+          static_cast<float>(p.y()),
+          static_cast<float>(p.z()),
+          static_cast<float>(n.x()),
+          static_cast<float>(n.y()),
+          static_cast<float>(n.z()),
+          c.r,
+          c.g,
+          c.b,
+          c.a};
 }
 
 }  // namespace
@@ -54,8 +61,7 @@ void DrawList::rectOutline(const Pose2& pose, double sx, double sy, double width
   band(-(sx - w) / 2, 0.0, w, sy - 2 * w);
 }
 
-void DrawList::segment(double ax, double ay, double bx, double by, double width, Rgba c,
-                       double z) {
+void DrawList::segment(double ax, double ay, double bx, double by, double width, Rgba c, double z) {
   const double len = std::hypot(bx - ax, by - ay);
   if (len <= 0.0) return;
   rect({(ax + bx) / 2, (ay + by) / 2, std::atan2(by - ay, bx - ax)}, len + width, width, c, z);

@@ -13,7 +13,9 @@ namespace {
 // GLFW reports errors through a callback; the latest one explains a failed call.
 thread_local std::string lastGlfwError;
 
-void recordError(int, const char* description) { lastGlfwError = description ? description : ""; }
+void recordError(int, const char* description) {
+  lastGlfwError = description ? description : "";
+}
 
 }  // namespace
 
@@ -83,8 +85,12 @@ Status GlfwWindow::readPixels(Image& out) {
   return Status::success();
 }
 
-void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
+void GlfwWindow::swapBuffers() {
+  glfwSwapBuffers(window_);
+}
 
-bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+bool GlfwWindow::shouldClose() const {
+  return glfwWindowShouldClose(window_) == GLFW_TRUE;
+}
 
 }  // namespace pivot::render

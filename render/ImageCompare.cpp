@@ -7,8 +7,7 @@ namespace pivot::render {
 
 ImageDifference compareImages(const Image& a, const Image& b, int maxChannel) {
   ImageDifference d;
-  d.sameSize = a.width == b.width && a.height == b.height &&
-               a.rgba.size() == b.rgba.size();
+  d.sameSize = a.width == b.width && a.height == b.height && a.rgba.size() == b.rgba.size();
   if (!d.sameSize) return d;
   d.diff = Image{a.width, a.height, std::vector<std::uint8_t>(a.rgba.size(), 0)};
   double sum = 0.0;

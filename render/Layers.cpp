@@ -5,9 +5,9 @@
 namespace pivot::render {
 namespace {
 
-constexpr Layer kAll[] = {Layer::Grid,    Layer::Obstacles, Layer::Boxes,     Layer::Object,
-                          Layer::Grasps,  Layer::Regrasp,   Layer::Walk,      Layer::Diffusion,
-                          Layer::Plan,    Layer::Robot,     Layer::Legend};
+constexpr Layer kAll[] = {Layer::Grid,   Layer::Obstacles, Layer::Boxes, Layer::Object,
+                          Layer::Grasps, Layer::Regrasp,   Layer::Walk,  Layer::Diffusion,
+                          Layer::Plan,   Layer::Robot,     Layer::Legend};
 
 }  // namespace
 
@@ -32,17 +32,28 @@ void LayerSet::set(Layer l, bool on) {
 
 const char* layerName(Layer l) {
   switch (l) {
-    case Layer::Grid: return "grid";
-    case Layer::Obstacles: return "obstacles";
-    case Layer::Boxes: return "boxes";
-    case Layer::Object: return "object";
-    case Layer::Grasps: return "grasps";
-    case Layer::Regrasp: return "regrasp";
-    case Layer::Walk: return "walk";
-    case Layer::Diffusion: return "diffusion";
-    case Layer::Plan: return "plan";
-    case Layer::Robot: return "robot";
-    case Layer::Legend: return "legend";
+    case Layer::Grid:
+      return "grid";
+    case Layer::Obstacles:
+      return "obstacles";
+    case Layer::Boxes:
+      return "boxes";
+    case Layer::Object:
+      return "object";
+    case Layer::Grasps:
+      return "grasps";
+    case Layer::Regrasp:
+      return "regrasp";
+    case Layer::Walk:
+      return "walk";
+    case Layer::Diffusion:
+      return "diffusion";
+    case Layer::Plan:
+      return "plan";
+    case Layer::Robot:
+      return "robot";
+    case Layer::Legend:
+      return "legend";
   }
   return "?";
 }

@@ -8,7 +8,9 @@
 namespace pivot::render {
 namespace {
 
-double aspect(Size s) { return static_cast<double>(std::max(s.width, 1)) / std::max(s.height, 1); }
+double aspect(Size s) {
+  return static_cast<double>(std::max(s.width, 1)) / std::max(s.height, 1);
+}
 
 }  // namespace
 
@@ -27,9 +29,9 @@ OrbitCamera OrbitCamera::frame(const Bounds& bounds, Size viewport, double heigh
     for (double x : {bounds.xmin, bounds.xmax})
       for (double y : {bounds.ymin, bounds.ymax})
         for (double z : {0.0, height}) {
-          const Eigen::Vector4f p = m * Eigen::Vector4f(static_cast<float>(x),
-                                                        static_cast<float>(y),
-                                                        static_cast<float>(z), 1.0f);
+          const Eigen::Vector4f p =
+              m * Eigen::Vector4f(static_cast<float>(x), static_cast<float>(y),
+                                  static_cast<float>(z), 1.0f);
           if (p.w() <= 0.0f || std::abs(p.x() / p.w()) > 0.94f || std::abs(p.y() / p.w()) > 0.94f)
             return false;
         }

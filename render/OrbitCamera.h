@@ -18,8 +18,8 @@ struct OrbitCamera {
   double fovY = 0.7;       ///< vertical field of view, radians
   Size viewport;
 
-  /// Looks at the middle of `bounds` from the south (a little west) and above, close enough that the
-  /// whole floor (and things on it up to `height`) fills the picture.
+  /// Looks at the middle of `bounds` from the south (a little west) and above, close enough that
+  /// the whole floor (and things on it up to `height`) fills the picture.
   static OrbitCamera frame(const Bounds& bounds, Size viewport, double height = 1.5);
 
   Eigen::Vector3d eye() const;

@@ -53,10 +53,10 @@ inline constexpr Rgba kLegendText{0.10f, 0.10f, 0.12f, 1.0f};
 
 /// The colour of grasp g's manipulation roadmap: eight hues, then again.
 inline Rgba graspColour(int g) {
-  static constexpr Rgba kHues[8] = {
-      {0.12f, 0.47f, 0.71f, 1.0f}, {0.17f, 0.63f, 0.17f, 1.0f}, {0.58f, 0.40f, 0.74f, 1.0f},
-      {0.09f, 0.75f, 0.81f, 1.0f}, {0.55f, 0.34f, 0.29f, 1.0f}, {0.74f, 0.74f, 0.13f, 1.0f},
-      {0.50f, 0.50f, 0.50f, 1.0f}, {0.00f, 0.30f, 0.30f, 1.0f}};
+  static constexpr Rgba kHues[8] = {{0.12f, 0.47f, 0.71f, 1.0f}, {0.17f, 0.63f, 0.17f, 1.0f},
+                                    {0.58f, 0.40f, 0.74f, 1.0f}, {0.09f, 0.75f, 0.81f, 1.0f},
+                                    {0.55f, 0.34f, 0.29f, 1.0f}, {0.74f, 0.74f, 0.13f, 1.0f},
+                                    {0.50f, 0.50f, 0.50f, 1.0f}, {0.00f, 0.30f, 0.30f, 1.0f}};
   return kHues[((g % 8) + 8) % 8];
 }
 }  // namespace palette

@@ -41,7 +41,8 @@ NodeStyle style(const RoadmapRef& ref, NodeKind kind) {
       return objectStyle(kind);
     case RoadmapRef::Kind::Grasp:
       if (kind == NodeKind::Diffusion) return {MarkerShape::Ring, 6, palette::kDiffusion};
-      if (kind == NodeKind::Critical) return {MarkerShape::Triangle, 8, palette::graspColour(ref.grasp)};
+      if (kind == NodeKind::Critical)
+        return {MarkerShape::Triangle, 8, palette::graspColour(ref.grasp)};
       if (kind == NodeKind::Start || kind == NodeKind::Goal)
         return {MarkerShape::Disc, 8, palette::graspColour(ref.grasp)};
       return {MarkerShape::Disc, 5, palette::graspColour(ref.grasp)};
@@ -70,7 +71,9 @@ Rgba edgeColour(const RoadmapRef& ref) {
   return palette::kObjectEdge;
 }
 
-bool samePose(const Pose2& a, const Pose2& b) { return a.x == b.x && a.y == b.y && a.yaw == b.yaw; }
+bool samePose(const Pose2& a, const Pose2& b) {
+  return a.x == b.x && a.y == b.y && a.yaw == b.yaw;
+}
 
 }  // namespace
 
@@ -160,8 +163,8 @@ void RoadmapGeometry::sync(const Roadmap& roadmap, std::span<const PlanarPath> w
   for (int e = static_cast<int>(edges_.size()); e < roadmap.edgeCount(); ++e) {
     const std::vector<Pose2> points = sampleCurve(edgeCurve(roadmap, e, walks));
     for (std::size_t i = 1; i < points.size(); ++i)
-      drawing_.line({points[i - 1].x, points[i - 1].y, kEdgeZ},
-                    {points[i].x, points[i].y, kEdgeZ}, colour);
+      drawing_.line({points[i - 1].x, points[i - 1].y, kEdgeZ}, {points[i].x, points[i].y, kEdgeZ},
+                    colour);
     edges_.push_back(roadmap.edge(e));
     lineEnd_.push_back(drawing_.lines.size());
   }

@@ -10,7 +10,7 @@ RobotGeometry::RobotGeometry(const RobotModel& model) : model_(&model) {
     std::vector<TriangleMesh> meshes;
     for (const RobotVisual& v : link.visuals)
       meshes.push_back(v.shape == RobotVisual::Shape::Mesh ? loadTriangleMesh(v.mesh)
-                                                            : TriangleMesh{});
+                                                           : TriangleMesh{});
     meshes_.push_back(std::move(meshes));
   }
 }
@@ -36,8 +36,8 @@ void RobotGeometry::build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawL
           const TriangleMesh& mesh = meshes_[l][k];
           auto vertex = [&](int i) {
             const auto& p = mesh.vertices[static_cast<std::size_t>(i)];
-            return pose * Eigen::Vector3d(p[0] * v.scale.x(), p[1] * v.scale.y(),
-                                          p[2] * v.scale.z());
+            return pose *
+                   Eigen::Vector3d(p[0] * v.scale.x(), p[1] * v.scale.y(), p[2] * v.scale.z());
           };
           for (const auto& t : mesh.triangles)
             out.litTriangle(vertex(t[0]), vertex(t[1]), vertex(t[2]), c);
@@ -62,12 +62,14 @@ Eigen::VectorXd standingConfiguration(const RobotModel& model) {
 }
 
 Eigen::VectorXd configurationByName(const RobotModel& model, const std::vector<std::string>& names,
-                                    const Eigen::VectorXd& values, const Eigen::VectorXd& fallback) {
+                                    const Eigen::VectorXd& values,
+                                    const Eigen::VectorXd& fallback) {
   Eigen::VectorXd q = fallback;
   const auto& ours = model.jointNames();
   for (std::size_t i = 0; i < names.size() && static_cast<Eigen::Index>(i) < values.size(); ++i)
     for (std::size_t k = 0; k < ours.size(); ++k)
-      if (ours[k] == names[i]) q[static_cast<Eigen::Index>(k)] = values[static_cast<Eigen::Index>(i)];
+      if (ours[k] == names[i])
+        q[static_cast<Eigen::Index>(k)] = values[static_cast<Eigen::Index>(i)];
   return q;
 }
 
@@ -80,9 +82,9 @@ Eigen::Isometry3d standingBase(const RobotModel& model, const Eigen::VectorXd& q
   if (left < 0 || right < 0) return place;
   // Where the soles are with the root at the origin: move their midpoint to the floor pose.
   const auto poses = forwardKinematics(model, Eigen::Isometry3d::Identity(), q);
-  const Eigen::Vector3d mid =
-      (poses[static_cast<std::size_t>(left)].translation() +
-       poses[static_cast<std::size_t>(right)].translation()) / 2.0;
+  const Eigen::Vector3d mid = (poses[static_cast<std::size_t>(left)].translation() +
+                               poses[static_cast<std::size_t>(right)].translation()) /
+                              2.0;
   return place * Eigen::Translation3d(-mid);
 }
 

@@ -18,8 +18,7 @@ Status buildRoom(const Scene& scene, const CameraView& camera, const LayerSet& l
 
 /// The plan's trails (the box's centre while held, the robot's while it walks alone) and the
 /// robot's footprints every 0.5 m, as floor markings.
-void buildPlanTrails(const Scene& scene, const Plan& plan, const CameraView& camera,
-                     DrawList& out);
+void buildPlanTrails(const Scene& scene, const Plan& plan, const CameraView& camera, DrawList& out);
 
 /// Markers where the plan's regrasps happen (where each transit begins).
 void buildRegraspMarkers(const Plan& plan, DrawList& out);

@@ -205,9 +205,8 @@ void SceneRenderer::prepareRoadmaps(const Frame& f) {
   const std::size_t wanted = 3 + r->grasps.size();
   if (!(key == roadmapKey_) || roadmaps_.size() != wanted) {
     roadmaps_.clear();
-    std::vector<RoadmapRef> refs = {{RoadmapRef::Kind::Object, 0},
-                                    {RoadmapRef::Kind::Regrasp, 0},
-                                    {RoadmapRef::Kind::Walk, 0}};
+    std::vector<RoadmapRef> refs = {
+        {RoadmapRef::Kind::Object, 0}, {RoadmapRef::Kind::Regrasp, 0}, {RoadmapRef::Kind::Walk, 0}};
     for (std::size_t g = 0; g < r->grasps.size(); ++g)
       refs.push_back({RoadmapRef::Kind::Grasp, static_cast<int>(g)});
     for (const RoadmapRef& ref : refs)
@@ -277,8 +276,7 @@ Status SceneRenderer::drawBackground(const CameraView& camera, const Frame& f, S
       glGenRenderbuffers(1, &buffer);
       glBindRenderbuffer(GL_RENDERBUFFER, buffer);
       if (samples > 1)
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, size.width,
-                                         size.height);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, size.width, size.height);
       else
         glRenderbufferStorage(GL_RENDERBUFFER, format, size.width, size.height);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, buffer);
@@ -416,9 +414,16 @@ Status SceneRenderer::draw(RenderContext& context, const CameraView& camera, con
   perFrame_->drawTriangles();
   perFrame_->drawLines();
   useMarkers(camera.worldToClip);
-  glDisable(GL_DEPTH_TEST);  // markers of regrasps and highlights show through bodies
   perFrame_->drawMarkers();
 
+  if (!f.caption.empty()) {
+    std::vector<TextVertex> text;
+    const double w = atlas_->width(f.caption) + 12.0, h = atlas_->lineHeight() + 8.0;
+    atlas_->rect(text, 8.0, 8.0 + f.legendTop, 8.0 + w, 8.0 + f.legendTop + h,
+                 palette::kLegendPanel);
+    atlas_->text(text, 14.0, 12.0 + f.legendTop, f.caption, palette::kLegendText);
+    drawText(text, size);
+  }
   if (f.layers.has(Layer::Legend)) {
     std::vector<TextVertex> text;
     DrawList swatches;

@@ -46,6 +46,8 @@ struct Frame {
   LayerSet layers = LayerSet::defaults();
   /// Pixels from the top of the picture to the legend (below a menu bar, say).
   int legendTop = 0;
+  /// A line of text in the picture's top-left corner (contact sheets), or nothing.
+  std::string caption;
 };
 
 /// The one renderer of the window and of headless pictures: OpenGL 3.3 core, drawing a Frame

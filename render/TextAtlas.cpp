@@ -36,7 +36,9 @@ Status TextAtlas::create(std::unique_ptr<TextAtlas>& out) {
   return Status::success();
 }
 
-double TextAtlas::lineHeight() const { return font_->FontSize; }
+double TextAtlas::lineHeight() const {
+  return font_->FontSize;
+}
 
 double TextAtlas::width(const std::string& text) const {
   double w = 0.0;

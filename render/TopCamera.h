@@ -28,9 +28,7 @@ struct TopCamera {
   double pixelY(double y) const { return viewport.height / 2.0 - (y - centerY) / metersPerPixel; }
   /// The floor point under a pixel (the inverse of pixelX, pixelY).
   double worldX(double px) const { return centerX + (px - viewport.width / 2.0) * metersPerPixel; }
-  double worldY(double py) const {
-    return centerY - (py - viewport.height / 2.0) * metersPerPixel;
-  }
+  double worldY(double py) const { return centerY - (py - viewport.height / 2.0) * metersPerPixel; }
 
   CameraView view() const;
 };

@@ -23,6 +23,9 @@ add_executable(pivot_unit_tests
   unit/PivotingSequenceTest.cpp
   unit/ZmpPreviewControlTest.cpp
   unit/RobotModelTest.cpp
+  unit/FootstepPlannerTest.cpp
+  unit/WholeBodyIkTest.cpp
+  unit/MotionTest.cpp
 )
 target_link_libraries(pivot_unit_tests PRIVATE pivot_planner fcl GTest::gtest_main)
 target_compile_definitions(pivot_unit_tests PRIVATE
@@ -50,7 +53,7 @@ add_test(NAME window_tests_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:pivot_window_tests>)
 
 # The GUI: scripted runs offscreen (EGL), and the real window under Xvfb.
-foreach(script edit_drag_save undo_redo debugger cancel)
+foreach(script edit_drag_save undo_redo debugger cancel motion_playback)
   add_test(NAME gui_script_${script}
     COMMAND $<TARGET_FILE:pivot> gui --headless --size 1024x700
             --script ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.json
@@ -90,6 +93,11 @@ target_include_directories(pivot_bench_steering PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(pivot_bench_steering PRIVATE pivot_planner ${OMPL_LIBRARIES} benchmark::benchmark)
 add_test(NAME bench_steering_smoke
   COMMAND pivot_bench_steering --benchmark_min_time=0.001)
+add_executable(pivot_bench_motion bench/MotionBench.cpp)
+target_link_libraries(pivot_bench_motion PRIVATE pivot_planner benchmark::benchmark)
+target_compile_definitions(pivot_bench_motion PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_motion_smoke
+  COMMAND pivot_bench_motion --benchmark_min_time=0.001 --benchmark_filter=Corridor)
 add_executable(pivot_bench_render bench/RenderBench.cpp)
 target_link_libraries(pivot_bench_render PRIVATE pivot_render benchmark::benchmark)
 target_compile_definitions(pivot_bench_render PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -33,9 +33,9 @@ int runGui(const GuiArgs& args) {
               << args.size << "\n";
     return kBadInput;
   }
-  const std::filesystem::path scene =
-      args.scene.empty() ? findProjectFile("scenes/two_passages.json")
-                         : std::filesystem::path(args.scene);
+  const std::filesystem::path scene = args.scene.empty()
+                                          ? findProjectFile("scenes/two_passages.json")
+                                          : std::filesystem::path(args.scene);
   if (args.headless) {
     if (args.script.empty()) {
       std::cerr << "pivot gui: --headless needs --script SCRIPT.json\n";

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -5,16 +6,17 @@
 
 #include "Command.h"
 #include "SceneLoading.h"
+#include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanPlayback.h"
 #include "render/EglContext.h"
 #include "render/OrbitCamera.h"
 #include "render/Png.h"
 #include "render/RobotGeometry.h"
-#include "robot/Kinematics.h"
-#include "scene/SceneJson.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
+#include "robot/Kinematics.h"
+#include "scene/SceneJson.h"
 #include "trace/TraceJson.h"
 #include "trace/TraceReplay.h"
 
@@ -26,6 +28,7 @@ struct RenderArgs {
   std::string scene;
   std::string plan;
   std::string trace;
+  std::string motion;
   std::optional<long long> step;
   std::string phase;
   std::optional<double> time;
@@ -53,8 +56,8 @@ std::optional<std::size_t> replayCount(const RenderArgs& args, const TraceFile& 
   const std::size_t n = trace.events.size();
   if (args.step) {
     if (*args.step < 0 || static_cast<std::size_t>(*args.step) > n) {
-      std::cerr << "pivot render: --step " << *args.step << ": the trace " << args.trace
-                << " has " << n << " events, so steps run from 0 to " << n << "\n";
+      std::cerr << "pivot render: --step " << *args.step << ": the trace " << args.trace << " has "
+                << n << " events, so steps run from 0 to " << n << "\n";
       return std::nullopt;
     }
     return static_cast<std::size_t>(*args.step);
@@ -105,8 +108,8 @@ int runRender(const RenderArgs& args) {
     std::cerr << "pivot render: --step and --phase need --trace\n";
     return kBadInput;
   }
-  if (args.time && args.plan.empty()) {
-    std::cerr << "pivot render: --time needs --plan\n";
+  if (args.time && args.plan.empty() && args.motion.empty()) {
+    std::cerr << "pivot render: --time needs --plan or --motion\n";
     return kBadInput;
   }
   auto loaded = loadCheckedScene(args.scene, std::cerr, true);
@@ -115,19 +118,33 @@ int runRender(const RenderArgs& args) {
 
   std::optional<Plan> plan;
   std::optional<TraceFile> trace;
+  std::optional<Motion> motion;
   try {
     if (!args.plan.empty()) plan = loadPlan(args.plan);
     if (!args.trace.empty()) trace = loadTrace(args.trace);
+    if (!args.motion.empty()) motion = loadMotion(args.motion);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;
   }
-  if (args.time) {
+  if (motion) {
+    if (motion->frames.empty()) {
+      std::cerr << "pivot render: " << args.motion << ": the motion has no frames\n";
+      return kBadInput;
+    }
+    const double duration = motion->frames.back().t;
+    const double t = args.time.value_or(0.0);
+    if (!(t >= 0.0) || t > duration) {
+      std::cerr << "pivot render: --time " << t << ": the motion " << args.motion << " lasts "
+                << duration << " s, so times run from 0 to " << duration << "\n";
+      return kBadInput;
+    }
+  } else if (args.time) {
     const double duration = PlanPlayback(*plan).duration();
     if (!(*args.time >= 0.0) || *args.time > duration) {
-      std::cerr << "pivot render: --time " << *args.time << ": the plan " << args.plan
-                << " lasts " << duration << " s at the playback speeds, so times run from 0 to "
-                << duration << "\n";
+      std::cerr << "pivot render: --time " << *args.time << ": the plan " << args.plan << " lasts "
+                << duration << " s at the playback speeds, so times run from 0 to " << duration
+                << "\n";
       return kBadInput;
     }
   }
@@ -163,11 +180,30 @@ int runRender(const RenderArgs& args) {
   // The robot model standing where the plan has the robot at --time; its footprint when the
   // scene's model cannot be read (a warning, as for planning).
   render::DrawList robotBody;
-  if (args.time && layers.has(render::Layer::Robot)) {
+  std::optional<Eigen::Isometry3d> boxPose;
+  if (motion && layers.has(render::Layer::Robot)) {
+    // The motion's frame at --time: the robot as the whole-body motion has it, the box tilted.
+    const std::size_t k =
+        std::min(motion->frames.size() - 1,
+                 static_cast<std::size_t>(std::lround(args.time.value_or(0.0) / motion->dt)));
+    const MotionFrame& frame = motion->frames[k];
+    boxPose = frame.object;
+    try {
+      const auto urdf = resolveScenePath(scene, motion->robot);
+      if (!urdf) throw InputError(args.motion + ": robot: file '" + motion->robot + "' not found");
+      const RobotModel model = RobotModel::load(*urdf);
+      const Eigen::VectorXd q = render::configurationByName(model, motion->joint_names, frame.q,
+                                                            render::standingConfiguration(model));
+      render::RobotGeometry(model).build(forwardKinematics(model, frame.base, q), robotBody);
+    } catch (const InputError& e) {
+      std::cerr << "pivot render: " << e.what() << "\n";
+      return kBadInput;
+    }
+  } else if (args.time && layers.has(render::Layer::Robot)) {
     const auto urdf = resolveScenePath(scene, scene.robot.model);
     try {
-      if (!urdf) throw InputError(args.scene + ": robot.model: file '" + scene.robot.model +
-                                  "' not found");
+      if (!urdf)
+        throw InputError(args.scene + ": robot.model: file '" + scene.robot.model + "' not found");
       const RobotModel model = RobotModel::load(*urdf);
       const render::RobotGeometry body(model);
       const Eigen::VectorXd q = render::standingConfiguration(model);
@@ -185,7 +221,8 @@ int runRender(const RenderArgs& args) {
   frame.plan = plan ? &*plan : nullptr;
   frame.roadmaps = roadmaps ? &*roadmaps : nullptr;
   frame.turningRadius = trace ? trace->header.turning_radius : scene.planner.turning_radius;
-  frame.time = args.time;
+  frame.time = motion ? std::nullopt : args.time;
+  frame.box = boxPose;
   frame.layers = layers;
   // The renderer's GL objects go before the context that owns them.
   std::unique_ptr<render::SceneRenderer> renderer;
@@ -231,9 +268,11 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
                                 "draw the roadmaps as the phase ended: walk, visibility, "
                                 "seeding, diffusion, optimization or done");
   step->excludes(phase);
+  sub->add_option("--motion", args->motion,
+                  "pivot-motion/1 file: draw HRP-2 and the box as the motion has them at --time");
   sub->add_option("--time", args->time,
-                  "draw the box and the robot at this playback time of the plan, seconds "
-                  "(nominal speeds: 0.1 m/s carrying, 0.25 m/s walking)");
+                  "seconds: the frame of --motion, or the playback time of --plan (nominal "
+                  "speeds: 0.1 m/s carrying, 0.25 m/s walking)");
   sub->add_option("--camera", args->camera, "top (orthographic, straight down) or perspective")
       ->capture_default_str();
   sub->add_option("--size", args->size, "picture size WxH in pixels")->capture_default_str();

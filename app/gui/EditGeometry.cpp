@@ -130,13 +130,13 @@ std::vector<EditHandle> handlesOf(const Scene& scene, const Selection& s, double
   const Eigen::Vector2d size = selectionSize(scene, s, none);
   const Pose2 yaw = compose(p, {size.x() / 2 + handlePx * metersPerPixel, 0.0, 0.0});
   out.push_back({EditHandle::Kind::Yaw, 0, {yaw.x, yaw.y}});
-  const bool box = s.kind == Selection::Kind::Obstacle &&
-                   std::holds_alternative<BoxObstacle>(
-                       scene.obstacles[static_cast<std::size_t>(s.index)].shape);
+  const bool box =
+      s.kind == Selection::Kind::Obstacle &&
+      std::holds_alternative<BoxObstacle>(scene.obstacles[static_cast<std::size_t>(s.index)].shape);
   if (box)
     for (int c = 0; c < 4; ++c) {
-      const Pose2 q = compose(p, {kCornerSigns[c][0] * size.x() / 2,
-                                  kCornerSigns[c][1] * size.y() / 2, 0.0});
+      const Pose2 q =
+          compose(p, {kCornerSigns[c][0] * size.x() / 2, kCornerSigns[c][1] * size.y() / 2, 0.0});
       out.push_back({EditHandle::Kind::Corner, c, {q.x, q.y}});
     }
   return out;

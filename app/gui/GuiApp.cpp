@@ -3,14 +3,16 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "EditGeometry.h"
 #include "GuiKeys.h"
-#include "collision/Assembly.h"
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
+#include "collision/Assembly.h"
 #include "render/Palette.h"
 #include "render/RoadmapGeometry.h"
 #include "robot/Kinematics.h"
@@ -53,6 +55,7 @@ GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scen
 GuiApp::~GuiApp() {
   state_.job.cancel();
   state_.job.join();
+  if (state_.motionJob.valid()) state_.motionJob.wait();
   renderer_.reset();
 }
 
@@ -160,18 +163,67 @@ void GuiApp::takePlannerResult() {
   state_.playing = false;
   if (r->cancelled) {
     state_.plan.reset();
-    state_.planMessage = "cancelled after " + std::to_string(state_.events.size()) +
-                         " trace events";
+    state_.planMessage =
+        "cancelled after " + std::to_string(state_.events.size()) + " trace events";
   } else if (r->plan.status == PlanStatus::Solved) {
     state_.plan = std::move(r->plan);
     state_.planMessage = "solved with " + std::to_string(state_.plan->regrasps()) +
-                         " regrasps in " + std::to_string(state_.plan->planning_time_s).substr(0, 4) +
-                         " s";
+                         " regrasps in " +
+                         std::to_string(state_.plan->planning_time_s).substr(0, 4) + " s";
   } else {
     state_.planMessage = std::string(statusName(r->plan.status)) + ": " + r->plan.message;
     state_.plan.reset();
   }
   ++state_.planVersion;
+}
+
+void GuiApp::startMotion() {
+  if (!state_.plan || !robot_ || state_.motionJob.valid()) return;
+  state_.motionMessage = "making the whole-body motion...";
+  state_.motionPlanVersion = state_.planVersion;
+  // The worker gets copies and its own collision world: the editor may change the scene.
+  state_.motionJob = std::async(std::launch::async,
+                                [scene = state_.scene, plan = *state_.plan, model = *robot_]() {
+                                  try {
+                                    const CollisionWorld world(scene);
+                                    return generateMotion(scene, plan, model, world);
+                                  } catch (const std::exception& e) {
+                                    MotionResult r;
+                                    r.message = e.what();
+                                    return r;
+                                  }
+                                });
+}
+
+void GuiApp::takeMotionResult() {
+  if (!state_.motionJob.valid() ||
+      state_.motionJob.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+    return;
+  MotionResult r = state_.motionJob.get();
+  if (!r.ok) {
+    state_.motion.reset();
+    state_.motionMessage = "cannot make the motion: " + r.message;
+    return;
+  }
+  state_.motion = std::move(r.motion);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "motion: %.1f s, %d pivots, %d steps, made in %.1f s",
+                state_.motion->summary.duration_s, state_.motion->summary.pivots,
+                state_.motion->summary.steps, state_.motion->summary.generation_time_s);
+  state_.motionMessage = buf;
+  state_.time = 0.0;
+}
+
+const Motion* GuiApp::currentMotion() const {
+  if (!state_.motion || !state_.plan || state_.motionPlanVersion != state_.planVersion ||
+      state_.motion->frames.empty())
+    return nullptr;
+  return &*state_.motion;
+}
+
+double GuiApp::playbackDuration() const {
+  if (const Motion* m = currentMotion()) return m->frames.back().t;
+  return state_.plan ? PlanPlayback(*state_.plan).duration() : 0.0;
 }
 
 render::Insets GuiApp::insets() const {
@@ -260,8 +312,8 @@ void GuiApp::viewportInput() {
       state_.top.centerY += world.y() - after.y();
     }
   }
-  const bool panButton = ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
-                         ImGui::IsMouseDown(ImGuiMouseButton_Middle);
+  const bool panButton =
+      ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle);
   if (drag_.mode == Drag::Mode::None && !overUi &&
       (ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
        ImGui::IsMouseClicked(ImGuiMouseButton_Middle))) {
@@ -375,8 +427,24 @@ render::Status GuiApp::drawViewport() {
     f.turningRadius = state_.header.turning_radius;
   }
   render::DrawList robotBody;
-  if (state_.mode == GuiMode::Playback && showPlan) {
+  if (const Motion* m = currentMotion(); m && state_.mode == GuiMode::Playback) {
+    // The whole-body motion's frame: HRP-2 as the IK made it, the box tilted.
+    const std::size_t k =
+        std::min(m->frames.size() - 1, static_cast<std::size_t>(std::lround(state_.time / m->dt)));
+    const MotionFrame& frame = m->frames[k];
+    f.box = frame.object;
+    // In perspective the camera follows the robot.
+    state_.orbit.target = {frame.base.translation().x(), frame.base.translation().y(), 0.6};
+    if (robot_ && robotGeometry_ && state_.layers.has(render::Layer::Robot)) {
+      const Eigen::VectorXd q = render::configurationByName(*robot_, m->joint_names, frame.q,
+                                                            render::standingConfiguration(*robot_));
+      robotGeometry_->build(forwardKinematics(*robot_, frame.base, q), robotBody);
+      f.robot = &robotBody;
+    }
+  } else if (state_.mode == GuiMode::Playback && showPlan) {
     f.time = state_.time;
+    const PlanState at = PlanPlayback(*state_.plan).at(state_.time);
+    state_.orbit.target = {at.robot.x, at.robot.y, 0.6};
     if (robot_ && robotGeometry_ && state_.layers.has(render::Layer::Robot)) {
       const PlanState ps = PlanPlayback(*state_.plan).at(state_.time);
       const Eigen::VectorXd q = render::standingConfiguration(*robot_);
@@ -406,7 +474,8 @@ void GuiApp::buildOverlay(render::DrawList& out) const {
   for (const SceneProblem& p : state_.problems) {
     if (!p.error) continue;
     if (p.path == "start")
-      outline(state_.scene.start, state_.scene.object_sx + 0.04, state_.scene.object_sy + 0.04, red);
+      outline(state_.scene.start, state_.scene.object_sx + 0.04, state_.scene.object_sy + 0.04,
+              red);
     if (p.path == "goal")
       outline(state_.scene.goal, state_.scene.object_sx + 0.04, state_.scene.object_sy + 0.04, red);
   }
@@ -450,11 +519,11 @@ void GuiApp::buildOverlay(render::DrawList& out) const {
         const render::RoadmapGeometry g(state_.scene, e->roadmap, state_.header.turning_radius);
         const Roadmap& r = rs.roadmap(e->roadmap);
         if (e->id >= 0 && e->id < r.edgeCount()) {
-          const auto points = render::sampleCurve(g.edgeCurve(
-              r, e->id,
-              e->roadmap.kind == RoadmapRef::Kind::Regrasp
-                  ? std::span<const PlanarPath>(rs.regraspWalks)
-                  : std::span<const PlanarPath>()));
+          const auto points =
+              render::sampleCurve(g.edgeCurve(r, e->id,
+                                              e->roadmap.kind == RoadmapRef::Kind::Regrasp
+                                                  ? std::span<const PlanarPath>(rs.regraspWalks)
+                                                  : std::span<const PlanarPath>()));
           for (std::size_t i = 1; i < points.size(); ++i)
             out.line({points[i - 1].x, points[i - 1].y, 0.04}, {points[i].x, points[i].y, 0.04},
                      mark);
@@ -471,9 +540,10 @@ void GuiApp::buildOverlay(render::DrawList& out) const {
         const render::Rgba hi{1.0f, 0.45f, 0.0f, 1.0f};
         const bool walks = n->roadmap.kind == RoadmapRef::Kind::Regrasp;
         for (int e : r.incident(n->node)) {
-          const auto points = render::sampleCurve(
-              g.edgeCurve(r, e, walks ? std::span<const PlanarPath>(rs.regraspWalks)
-                                      : std::span<const PlanarPath>()));
+          const auto points =
+              render::sampleCurve(g.edgeCurve(r, e,
+                                              walks ? std::span<const PlanarPath>(rs.regraspWalks)
+                                                    : std::span<const PlanarPath>()));
           for (std::size_t i = 1; i < points.size(); ++i)
             out.line({points[i - 1].x, points[i - 1].y, 0.04}, {points[i].x, points[i].y, 0.04},
                      hi);

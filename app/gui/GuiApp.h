@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "SceneHistory.h"
 #include "collision/CollisionWorld.h"
 #include "collision/SceneCheck.h"
+#include "motion/MotionGenerator.h"
 #include "plan/Plan.h"
 #include "plan/PlanPlayback.h"
 #include "render/Image.h"
@@ -64,7 +66,7 @@ struct GuiState {
   std::string method = "full";
   PlannerJob job;
   std::optional<Plan> plan;
-  std::uint64_t planVersion = 0;    ///< bumped when a new plan arrives
+  std::uint64_t planVersion = 0;     ///< bumped when a new plan arrives
   std::uint64_t plannedVersion = 0;  ///< the scene version the plan was made for
   std::vector<TraceEvent> events;
   TraceHeader header;
@@ -79,6 +81,12 @@ struct GuiState {
     bool operator==(const NodeRef&) const = default;
   };
   std::optional<NodeRef> hovered, picked;
+
+  // Whole-body motion of the plan, made on request on a worker thread.
+  std::optional<Motion> motion;
+  std::uint64_t motionPlanVersion = 0;  ///< the plan it was made from
+  std::future<MotionResult> motionJob;
+  std::string motionMessage;
 
   // Playback.
   double time = 0.0;
@@ -141,6 +149,11 @@ class GuiApp {
   void afterChange();
   void takePlannerResult();
   void startPlanning();
+  void startMotion();
+  void takeMotionResult();
+  /// The motion of the current plan, if it has been made.
+  const Motion* currentMotion() const;
+  double playbackDuration() const;
   void viewportInput();
   void shortcuts();
   void menuBar();

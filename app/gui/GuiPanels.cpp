@@ -10,8 +10,8 @@
 #include "EditGeometry.h"
 #include "GuiApp.h"
 #include "GuiKeys.h"
-#include "collision/Assembly.h"
 #include "PlannerOptions.h"
+#include "collision/Assembly.h"
 #include "render/Palette.h"
 #include "scene/SceneJson.h"
 
@@ -26,7 +26,9 @@ std::string poseText(const Pose2& p) {
   return buf;
 }
 
-ImVec4 colour(render::Rgba c) { return {c.r, c.g, c.b, c.a}; }
+ImVec4 colour(render::Rgba c) {
+  return {c.r, c.g, c.b, c.a};
+}
 
 // Widgets that edit the scene: remember it when one is grabbed, record one undo step when it is
 // let go after a change.
@@ -81,8 +83,9 @@ bool GuiApp::sliderDouble(const char* label, double& value, double lo, double hi
 void GuiApp::buildUi(double dt) {
   state_.widgets.clear();
   takePlannerResult();
+  takeMotionResult();
   if (state_.playing && state_.plan) {
-    const double duration = PlanPlayback(*state_.plan).duration();
+    const double duration = playbackDuration();
     state_.time += dt * state_.speed;
     if (state_.time > duration) {
       state_.time = state_.loop ? std::fmod(state_.time, std::max(duration, 1e-9)) : duration;
@@ -182,8 +185,8 @@ void GuiApp::menuBar() {
     if (ImGui::MenuItem("Frame the scene")) state_.framed = false;
     ImGui::EndMenu();
   }
-  const std::string title = (state_.path.empty() ? state_.scene.name : state_.path.string()) +
-                            (state_.dirty ? " *" : "");
+  const std::string title =
+      (state_.path.empty() ? state_.scene.name : state_.path.string()) + (state_.dirty ? " *" : "");
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
   ImGui::TextUnformatted(title.c_str());
   ImGui::EndMainMenuBar();
@@ -199,10 +202,10 @@ void GuiApp::leftPanel() {
                    ImGuiWindowFlags_NoTitleBar);
   if (ImGui::BeginTabBar("modes")) {
     const std::pair<const char*, GuiMode> tabs[] = {{"Scene", GuiMode::Edit},
-                                                     {"Plan", GuiMode::Plan},
-                                                     {"Debug", GuiMode::Debug},
-                                                     {"Playback", GuiMode::Playback},
-                                                     {"Stats", GuiMode::Stats}};
+                                                    {"Plan", GuiMode::Plan},
+                                                    {"Debug", GuiMode::Debug},
+                                                    {"Playback", GuiMode::Playback},
+                                                    {"Stats", GuiMode::Stats}};
     for (const auto& [name, mode] : tabs) {
       // A script (or a jump from the regrasp list) may switch tabs: select it once.
       ImGuiTabItemFlags flags = 0;
@@ -249,8 +252,9 @@ void GuiApp::scenePanel() {
     const Scene before = s;
     Obstacle o;
     o.name = "box_" + std::to_string(s.obstacles.size() + 1);
-    const Eigen::Vector2d c = floorAt(kGuiPanelWidth + (ImGui::GetIO().DisplaySize.x - kGuiPanelWidth) / 2,
-                                      ImGui::GetIO().DisplaySize.y / 2);
+    const Eigen::Vector2d c =
+        floorAt(kGuiPanelWidth + (ImGui::GetIO().DisplaySize.x - kGuiPanelWidth) / 2,
+                ImGui::GetIO().DisplaySize.y / 2);
     o.shape = BoxObstacle{c.x(), c.y(), 1.0, 0.2, 0.0, 1.0};
     s.obstacles.push_back(o);
     state_.selection = {Selection::Kind::Obstacle, static_cast<int>(s.obstacles.size()) - 1};
@@ -265,8 +269,9 @@ void GuiApp::scenePanel() {
     MeshObstacle m;
     m.file = meshFile;
     if (const auto found = resolveScenePath(s, m.file)) m.resolved = *found;
-    const Eigen::Vector2d c = floorAt(kGuiPanelWidth + (ImGui::GetIO().DisplaySize.x - kGuiPanelWidth) / 2,
-                                      ImGui::GetIO().DisplaySize.y / 2);
+    const Eigen::Vector2d c =
+        floorAt(kGuiPanelWidth + (ImGui::GetIO().DisplaySize.x - kGuiPanelWidth) / 2,
+                ImGui::GetIO().DisplaySize.y / 2);
     m.pose = {c.x(), c.y(), 0.0};
     o.shape = m;
     s.obstacles.push_back(o);
@@ -484,8 +489,7 @@ void GuiApp::plannerPanel() {
     if (button("Cancel")) state_.job.cancel();
     const PlannerProgress p = state_.job.progress();
     ImGui::Text("%s  %.2f s", phaseName(p.phase), p.elapsed_s);
-    ImGui::Text("walk %d  object %d (critical %d)", p.walk_nodes, p.object_nodes,
-                p.critical_nodes);
+    ImGui::Text("walk %d  object %d (critical %d)", p.walk_nodes, p.object_nodes, p.critical_nodes);
     ImGui::Text("grasp nodes %d  regrasp links %d", p.grasp_nodes, p.regrasp_links);
   }
   if (!state_.planMessage.empty()) ImGui::TextWrapped("%s", state_.planMessage.c_str());
@@ -501,7 +505,8 @@ void GuiApp::debuggerPanel() {
   const RoadmapState& rs = state_.cursor->state();
   ImGui::Text("event %zu of %zu, phase %s", state_.cursor->count(), state_.events.size(),
               phaseName(rs.phase));
-  if (const TraceEvent* e = state_.cursor->current()) ImGui::TextWrapped("%s", describeEvent(*e).c_str());
+  if (const TraceEvent* e = state_.cursor->current())
+    ImGui::TextWrapped("%s", describeEvent(*e).c_str());
   ImGui::Separator();
   ImGui::Text("object roadmap: %d nodes, %d edges, %d components", rs.object.nodeCount(),
               rs.object.edgeCount(), componentCount(rs.object));
@@ -509,7 +514,8 @@ void GuiApp::debuggerPanel() {
     ImGui::TextColored(colour(render::palette::graspColour(static_cast<int>(g))),
                        "grasp %zu: %d nodes, %d edges", g, rs.grasps[g].nodeCount(),
                        rs.grasps[g].edgeCount());
-  ImGui::Text("regrasp roadmap: %d nodes, %d links", rs.regrasp.nodeCount(), rs.regrasp.edgeCount());
+  ImGui::Text("regrasp roadmap: %d nodes, %d links", rs.regrasp.nodeCount(),
+              rs.regrasp.edgeCount());
 
   ImGui::Separator();
   auto layer = [&](const char* label, render::Layer l) {
@@ -546,8 +552,8 @@ void GuiApp::debuggerPanel() {
     const Roadmap& r = rs.roadmap(n->roadmap);
     if (n->node >= r.nodeCount()) continue;
     const RoadmapNode& node = r.node(n->node);
-    ImGui::Text("%s: node %d of the %s roadmap", n == state_.picked ? "picked" : "hovered",
-                n->node, n->roadmap.name().c_str());
+    ImGui::Text("%s: node %d of the %s roadmap", n == state_.picked ? "picked" : "hovered", n->node,
+                n->roadmap.name().c_str());
     ImGui::Text("  at %s, %s, component %d, %zu edges", poseText(node.q).c_str(),
                 nodeKindName(node.kind), r.component(n->node), r.incident(n->node).size());
   }
@@ -559,8 +565,28 @@ void GuiApp::playbackPanel() {
     return;
   }
   const PlanPlayback clock(*state_.plan);
+  const Motion* motion = currentMotion();
+  if (!motion) {
+    if (state_.motionJob.valid()) {
+      ImGui::TextUnformatted("making the whole-body motion...");
+    } else if (robot_) {
+      if (button("Make whole-body motion")) startMotion();
+    } else {
+      ImGui::TextDisabled("no robot model: %s", state_.scene.robot.model.c_str());
+    }
+  }
+  if (!state_.motionMessage.empty()) ImGui::TextWrapped("%s", state_.motionMessage.c_str());
+  if (motion) {
+    const std::size_t k = std::min(motion->frames.size() - 1,
+                                   static_cast<std::size_t>(std::lround(state_.time / motion->dt)));
+    const MotionFrame& f = motion->frames[k];
+    ImGui::Text("%s, support %s, %s", motionPhaseName(f.phase), supportName(f.support),
+                f.grasp ? "holding the box" : "hands free");
+    ImGui::Text("CoM (%.2f, %.2f, %.2f)  ZMP (%.2f, %.2f)", f.com.x(), f.com.y(), f.com.z(),
+                f.zmp.x(), f.zmp.y());
+  }
   const PlanState ps = clock.at(state_.time);
-  if (ps.segment >= 0) {
+  if (!motion && ps.segment >= 0) {
     const PlanSegment& seg = state_.plan->segments[static_cast<std::size_t>(ps.segment)];
     if (seg.type == PlanSegment::Type::Transfer)
       ImGui::Text("segment %d: carrying the box with grasp %d", ps.segment, seg.grasp);
@@ -577,12 +603,20 @@ void GuiApp::playbackPanel() {
     const PlanSegment& seg = state_.plan->segments[i];
     if (seg.type != PlanSegment::Type::Transit || seg.samples.empty()) continue;
     ++k;
-    const std::string label = "regrasp " + std::to_string(k) + ": grasp " +
-                              std::to_string(seg.from_grasp) + " to " +
-                              std::to_string(seg.to_grasp) + " at " +
-                              poseText(seg.samples.front().object);
+    const std::string label =
+        "regrasp " + std::to_string(k) + ": grasp " + std::to_string(seg.from_grasp) + " to " +
+        std::to_string(seg.to_grasp) + " at " + poseText(seg.samples.front().object);
     if (button(label.c_str())) {
       state_.time = clock.segmentStart(static_cast<int>(i));
+      if (motion) {
+        // The k-th release of the motion is the k-th regrasp.
+        int releases = 0;
+        for (const MotionEvent& e : motion->events)
+          if (e.type == MotionEventType::Release && ++releases == k) {
+            state_.time = e.t;
+            break;
+          }
+      }
       state_.playing = false;
     }
   }
@@ -632,8 +666,7 @@ void GuiApp::bottomBar() {
     playbackBar();
   else if (state_.mode == GuiMode::Debug)
     timeline();
-  else
-  {
+  else {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped(
         "Drag objects to move them, the round handle to turn them (or Q/E while dragging), "
@@ -641,6 +674,12 @@ void GuiApp::bottomBar() {
     ImGui::PopStyleColor();
   }
   if (button("Screenshot")) state_.screenshotRequested = true;
+  ImGui::SameLine();
+  if (button(state_.perspective ? "Top view" : "Perspective")) {
+    state_.perspective = !state_.perspective;
+    // Close to the robot in playback, the whole room otherwise.
+    if (state_.perspective && state_.mode == GuiMode::Playback) state_.orbit.distance = 5.0;
+  }
   ImGui::End();
 }
 
@@ -680,7 +719,7 @@ void GuiApp::playbackBar() {
     ImGui::TextDisabled("no plan yet");
     return;
   }
-  const double duration = PlanPlayback(*state_.plan).duration();
+  const double duration = playbackDuration();
   ImGui::SetNextItemWidth(-1);
   sliderDouble("Time", state_.time, 0.0, duration, "%.1f s");
   if (button(state_.playing ? "Pause" : "Play")) state_.playing = !state_.playing;

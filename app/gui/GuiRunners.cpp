@@ -1,8 +1,8 @@
 #include "GuiRunners.h"
 
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -111,8 +111,7 @@ class HeadlessRun {
  public:
   HeadlessRun(GuiApp& app, render::EglContext& context, const Script& script,
               std::filesystem::path out, std::ostream& log, std::ostream& err)
-      : app_(app), context_(context), script_(script), out_(std::move(out)), log_(log),
-        err_(err) {}
+      : app_(app), context_(context), script_(script), out_(std::move(out)), log_(log), err_(err) {}
 
   int run();
 
@@ -247,12 +246,21 @@ int HeadlessRun::run() {
         for (int k = 0; k < static_cast<int>(a.value); ++k)
           if (!frame(rest)) return 1;
         break;
-      case ScriptAction::Kind::WaitPlanner: {
+      case ScriptAction::Kind::WaitPlanner:
+      case ScriptAction::Kind::WaitMotion: {
         const auto start = std::chrono::steady_clock::now();
-        while (app_.state().job.running() || app_.state().planMessage == "planning...") {
+        auto busy = [&] {
+          const GuiState& st = app_.state();
+          return a.kind == ScriptAction::Kind::WaitPlanner
+                     ? st.job.running() || st.planMessage == "planning..."
+                     : st.motionJob.valid();
+        };
+        while (busy()) {
           if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
               a.value)
-            return fail(a, "the planner is still running after " + std::to_string(a.value) + " s");
+            return fail(a, std::string(a.kind == ScriptAction::Kind::WaitPlanner ? "the planner"
+                                                                                 : "the motion") +
+                               " is still running after " + std::to_string(a.value) + " s");
           std::this_thread::sleep_for(std::chrono::milliseconds(5));
           if (!frame(rest)) return 1;
         }
@@ -313,6 +321,11 @@ int HeadlessRun::expect(const ScriptAction& a) {
     const std::string got = !s.plan ? "none" : s.plannedVersion != s.version ? "stale" : "solved";
     if (want != got) return fail(a, "the plan is " + got + ", expected " + want);
   }
+  if (auto m = r.find("motion")) {
+    const bool made = s.motion.has_value();
+    if (m->boolean() != made)
+      return fail(a, made ? "a motion was made" : "there is no motion: " + s.motionMessage);
+  }
   if (auto g = r.find("regrasps")) {
     if (!s.plan) return fail(a, "there is no plan");
     if (g->integer() != s.plan->regrasps())
@@ -327,12 +340,12 @@ int HeadlessRun::expect(const ScriptAction& a) {
   }
   if (auto e = r.find("event")) {
     const TraceEvent* ev = s.cursor ? s.cursor->current() : nullptr;
-    const std::string got = ev == nullptr                              ? "none"
-                            : ev->type == TraceEvent::Type::Node       ? nodeKindName(ev->kind)
-                            : ev->type == TraceEvent::Type::Regrasp    ? "regrasp"
-                            : ev->type == TraceEvent::Type::Solution   ? "solution"
-                            : ev->type == TraceEvent::Type::Phase      ? "phase"
-                                                                       : "edge";
+    const std::string got = ev == nullptr                            ? "none"
+                            : ev->type == TraceEvent::Type::Node     ? nodeKindName(ev->kind)
+                            : ev->type == TraceEvent::Type::Regrasp  ? "regrasp"
+                            : ev->type == TraceEvent::Type::Solution ? "solution"
+                            : ev->type == TraceEvent::Type::Phase    ? "phase"
+                                                                     : "edge";
     if (got != e->string()) return fail(a, "the current event is " + got);
   }
   if (auto t = r.find("playback_time")) {

@@ -24,17 +24,21 @@ std::optional<KeyChord> parseKeyChord(const std::string& text) {
   while (std::getline(in, part, '+')) parts.push_back(part);
   if (parts.empty()) return std::nullopt;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    if (parts[i] == "ctrl") c.ctrl = true;
-    else if (parts[i] == "shift") c.shift = true;
-    else if (parts[i] == "alt") c.alt = true;
-    else return std::nullopt;
+    if (parts[i] == "ctrl")
+      c.ctrl = true;
+    else if (parts[i] == "shift")
+      c.shift = true;
+    else if (parts[i] == "alt")
+      c.alt = true;
+    else
+      return std::nullopt;
   }
   last = parts.back();
   static const std::pair<const char*, int> named[] = {
-      {"space", keys::kSpace},   {"left", keys::kLeft},     {"right", keys::kRight},
-      {"up", keys::kUp},         {"down", keys::kDown},     {"delete", keys::kDelete},
-      {"escape", keys::kEscape}, {"enter", keys::kEnter},   {"tab", keys::kTab},
-      {"home", keys::kHome},     {"end", keys::kEnd},       {"backspace", keys::kBackspace}};
+      {"space", keys::kSpace},   {"left", keys::kLeft},   {"right", keys::kRight},
+      {"up", keys::kUp},         {"down", keys::kDown},   {"delete", keys::kDelete},
+      {"escape", keys::kEscape}, {"enter", keys::kEnter}, {"tab", keys::kTab},
+      {"home", keys::kHome},     {"end", keys::kEnd},     {"backspace", keys::kBackspace}};
   for (const auto& [name, key] : named)
     if (last == name) c.key = key;
   if (c.key == 0 && last.size() == 1 && last[0] >= 'a' && last[0] <= 'z')
@@ -81,14 +85,16 @@ Script loadScript(const std::filesystem::path& file) {
       s.kind = ScriptAction::Kind::Key;
       s.text = a.at("key").string();
       if (!parseKeyChord(s.text))
-        a.at("key").fail("unknown key \"" + s.text +
-                         "\", expected e.g. \"ctrl+z\", \"space\", \"left\", \"delete\" or a letter");
+        a.at("key").fail(
+            "unknown key \"" + s.text +
+            "\", expected e.g. \"ctrl+z\", \"space\", \"left\", \"delete\" or a letter");
     } else if (kind == "wait") {
       s.kind = ScriptAction::Kind::Wait;
       s.value = static_cast<double>(a.at("frames").integer());
       if (s.value < 0) a.at("frames").fail("must be >= 0");
-    } else if (kind == "wait_planner") {
-      s.kind = ScriptAction::Kind::WaitPlanner;
+    } else if (kind == "wait_planner" || kind == "wait_motion") {
+      s.kind =
+          kind == "wait_planner" ? ScriptAction::Kind::WaitPlanner : ScriptAction::Kind::WaitMotion;
       s.value = a.find("timeout_s") ? a.at("timeout_s").positive() : 120.0;
     } else if (kind == "snapshot") {
       s.kind = ScriptAction::Kind::Snapshot;
@@ -101,7 +107,7 @@ Script loadScript(const std::filesystem::path& file) {
     } else {
       a.at("do").fail("unknown action \"" + kind +
                       "\", expected open, press, drag, click, set, key, wait, wait_planner, "
-                      "snapshot, save or expect");
+                      "wait_motion, snapshot, save or expect");
     }
     script.actions.push_back(std::move(s));
   }

@@ -13,7 +13,20 @@ namespace pivot::app {
 
 /// One step of a pivot-gui-script/1 file (see docs/formats.md).
 struct ScriptAction {
-  enum class Kind { Open, Press, Drag, Click, Set, Key, Wait, WaitPlanner, Snapshot, Save, Expect };
+  enum class Kind {
+    Open,
+    Press,
+    Drag,
+    Click,
+    Set,
+    Key,
+    Wait,
+    WaitPlanner,
+    WaitMotion,
+    Snapshot,
+    Save,
+    Expect
+  };
   Kind kind = Kind::Wait;
   std::string where;  ///< "actions[3]", for messages
   std::string text;   ///< open/save: file; press/set: label; key: "ctrl+z"; snapshot: name

@@ -57,11 +57,11 @@ void PlannerJob::run(Scene scene, RegraspSettings settings) {
   PlannerResult result;
   try {
     RegraspPlanner planner(scene, settings);
-    PlanningRun run = runPlanning(planner, scene, settings, &cancel_,
-                                  [this](const PlannerProgress& p) {
-                                    std::lock_guard lock(mutex_);
-                                    progress_ = p;
-                                  });
+    PlanningRun run =
+        runPlanning(planner, scene, settings, &cancel_, [this](const PlannerProgress& p) {
+          std::lock_guard lock(mutex_);
+          progress_ = p;
+        });
     result.plan = std::move(run.plan);
     result.events = planner.trace().events();
     result.header = {scene.name, settings.seed, static_cast<int>(scene.grasps.size()),

@@ -64,7 +64,8 @@ class Trace {
  public:
   void phase(Phase p);
   void node(const RoadmapRef& roadmap, int id, const Pose2& q, NodeKind kind);
-  void edge(const RoadmapRef& roadmap, int id, int a, int b, const std::string& word, double length);
+  void edge(const RoadmapRef& roadmap, int id, int a, int b, const std::string& word,
+            double length);
   void regrasp(int id, int a, int b, const Pose2& object, int fromGrasp, int toGrasp,
                const PlanarPath& walk);
   void solution(double cost, int regrasps);

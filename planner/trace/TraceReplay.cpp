@@ -96,8 +96,9 @@ void applyEvent(RoadmapState& state, const TraceEvent& event) {
       // The walk must join the link's two robot poses, or the viewer would draw a lie.
       if (planarDistance(event.walk.start(), state.regrasp.node(event.a).q) > 1e-6 ||
           planarDistance(event.walk.end(), state.regrasp.node(event.b).q) > 1e-6)
-        reject(state, event, "its walk does not join the poses of regrasp nodes " +
-                                 std::to_string(event.a) + " and " + std::to_string(event.b));
+        reject(state, event,
+               "its walk does not join the poses of regrasp nodes " + std::to_string(event.a) +
+                   " and " + std::to_string(event.b));
       state.regraspWalks.push_back(event.walk);
       break;
     case TraceEvent::Type::Solution:

@@ -20,7 +20,7 @@ struct RoadmapState {
   std::vector<Roadmap> grasps;
   Roadmap object, regrasp, walk;
   std::vector<PlanarPath> regraspWalks;  ///< the walk of each regrasp roadmap edge
-  bool solved = false;       ///< a solution event was applied
+  bool solved = false;                   ///< a solution event was applied
   double length = 0.0;       ///< of the latest solution, or of the plan the optimizer left
   int regrasps = 0;          ///< of the latest solution
   int optimizations = 0;     ///< optimize events applied

@@ -37,15 +37,15 @@ RoadmapState bigRoadmap(const Scene& scene, int nodes) {
   const ReedsSheppSteering rs(scene.planner.turning_radius);
   for (int i = 0; i < nodes; ++i) {
     const Pose2 q{rng.uniform(b.xmin, b.xmax), rng.uniform(b.ymin, b.ymax), rng.angle()};
-    state.object.addNode(q, i % 7 == 0 ? NodeKind::Critical
+    state.object.addNode(q, i % 7 == 0   ? NodeKind::Critical
                             : i % 3 == 0 ? NodeKind::Connector
                                          : NodeKind::Guard);
     // Nearest among the last 200 nodes, so edges stay local as a PRM's do.
     std::vector<std::pair<double, int>> near;
     for (int j = std::max(0, i - 200); j < i; ++j)
       near.push_back({planarDistance(q, state.object.node(j).q), j});
-    std::partial_sort(near.begin(), near.begin() + std::min<std::size_t>(kEdgesPerNode, near.size()),
-                      near.end());
+    std::partial_sort(near.begin(),
+                      near.begin() + std::min<std::size_t>(kEdgesPerNode, near.size()), near.end());
     for (std::size_t k = 0; k < near.size() && k < kEdgesPerNode; ++k) {
       const Pose2& p = state.object.node(near[k].second).q;
       state.object.addEdge(near[k].second, i, rs.distance(p, q), rs.word(p, q).text());

@@ -35,7 +35,8 @@ contains() {  # contains DESCRIPTION HAYSTACK NEEDLE
 cd "$src"
 
 expect 0 "help" -- "$pivot" --help
-for sub in demo check plan bench steer validate render; do contains "help lists $sub" "$out" "$sub"; done
+for sub in demo check plan bench steer validate render gui; do contains "help lists $sub" "$out" "$sub"; done
+contains "help lists motion" "$out" "motion"
 expect 2 "no subcommand" -- "$pivot"
 expect 2 "unknown subcommand" -- "$pivot" frobnicate
 
@@ -44,11 +45,20 @@ for scene in open_room one_passage two_passages unreachable; do
   contains "check $scene summary" "$out" "scene $scene"
 done
 
-expect 0 "demo" -- "$pivot" demo
+# The demo plans, makes the motion and draws the contact sheet; it finds its scene from any
+# working directory and writes into the folder it is given.
+(cd "$tmp" && "$pivot" demo --out demo >"$tmp/out" 2>"$tmp/err") || fail "demo from another directory: $(cat "$tmp/err")"
+out=$(cat "$tmp/out")
 contains "demo summary" "$out" "scene two_passages"
-contains "demo verdict" "$out" "scene is valid"
-# The demo finds its scene from any working directory.
-(cd "$tmp" && "$pivot" demo >/dev/null 2>&1) || fail "demo from another directory"
+contains "demo planned" "$out" "planned: "
+contains "demo motion" "$out" "motion: "
+for f in plan.json trace.json motion.json contact_sheet.png; do
+  [ -s "$tmp/demo/$f" ] || fail "demo did not write $f"
+done
+expect 0 "render a motion frame" -- "$pivot" render scenes/two_passages.json --plan "$tmp/demo/plan.json" --motion "$tmp/demo/motion.json" --time 96 --camera perspective --size 160x120 --out "$tmp/motion_frame.png"
+expect 2 "render a motion past its end" -- "$pivot" render scenes/two_passages.json --motion "$tmp/demo/motion.json" --time 100000 --out "$tmp/x.png"
+contains "motion past its end message" "$err" "lasts"
+expect 2 "render a plan given as the motion" -- "$pivot" render scenes/two_passages.json --motion "$tmp/demo/plan.json" --time 1 --out "$tmp/x.png"
 
 printf '{"format": "pivot-scene/1", "bounds": [0, 0, 5, 5], "object": {"size": [0.5, -1, 0.7]}}' >"$tmp/bad.json"
 expect 2 "bad scene" -- "$pivot" check "$tmp/bad.json"
@@ -145,6 +155,33 @@ contains "unknown camera message" "$err" "--camera: expected top or perspective,
 expect 2 "render an unknown layer" -- "$pivot" render scenes/one_passage.json --layers object,roof --out "$tmp/x.png"
 contains "unknown layer message" "$err" "--layers: unknown layer 'roof'"
 expect 2 "render a bad grasp layer" -- "$pivot" render scenes/one_passage.json --layers grasp:x --out "$tmp/x.png"
+
+# pivot motion: a planned one_passage becomes a checked whole-body motion; bad input and plans
+# that cannot be executed.
+expect 0 "plan one_passage for a motion" -- "$pivot" plan scenes/one_passage.json --seed 1 --out "$tmp/motion.plan.json" --quiet
+expect 0 "motion one_passage" -- "$pivot" motion scenes/one_passage.json "$tmp/motion.plan.json" --out "$tmp/one.motion.json"
+contains "motion summary" "$out" "one_passage: "
+contains "motion summary figures" "$out" " pivots, "
+[ "$(printf '%s\n' "$out" | wc -l)" = 1 ] || fail "motion: one line of summary, got: $out"
+contains "motion file format" "$(head -c 100 "$tmp/one.motion.json")" '"format": "pivot-motion/1"'
+contains "motion file summary" "$(tail -c 300 "$tmp/one.motion.json")" '"joint_limit_violations": 0'
+expect 0 "motion again" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c1.json" --no-timings
+expect 0 "motion once more" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c2.json" --no-timings
+cmp -s "$tmp/c1.json" "$tmp/c2.json" || fail "same plan, different motion files"
+expect 2 "motion missing plan" -- "$pivot" motion scenes/one_passage.json "$tmp/none.json" --out "$tmp/nomotion.json"
+contains "motion missing plan message" "$err" "$tmp/none.json: cannot open file"
+[ ! -e "$tmp/nomotion.json" ] || fail "motion with a missing plan wrote a file"
+expect 2 "motion without --out" -- "$pivot" motion scenes/one_passage.json "$tmp/motion.plan.json"
+expect 2 "motion bad dt" -- "$pivot" motion scenes/one_passage.json "$tmp/motion.plan.json" --dt 0 --out "$tmp/nomotion.json"
+expect 2 "motion of a scene given as the plan" -- "$pivot" motion tests/data/corridor.json tests/data/corridor.json --out "$tmp/nomotion.json"
+contains "motion scene as plan message" "$err" "tests/data/corridor.json: format: unknown format"
+# A crate on the first transfer's path: the box cannot be pivoted there.
+sed 's/"obstacles": \[/"obstacles": [{"name": "crate", "box": {"center": [2.7, 2.0], "size": [0.2, 0.2], "height": 0.5}}, /' tests/data/corridor.json >"$tmp/crate.json"
+expect 1 "motion of a blocked plan" -- "$pivot" motion "$tmp/crate.json" tests/data/corridor_plan.json --out "$tmp/nomotion.json"
+contains "blocked motion names the segment" "$out" "cannot be executed: segment 0 (transfer): sample "
+[ ! -e "$tmp/nomotion.json" ] || fail "motion of a blocked plan wrote a file"
+expect 1 "motion of an unsolved plan" -- "$pivot" motion scenes/unreachable.json "$tmp/u.json" --out "$tmp/nomotion.json"
+contains "unsolved plan message" "$out" "the plan is not solved (failed)"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"

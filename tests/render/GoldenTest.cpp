@@ -9,16 +9,16 @@
 #include <memory>
 
 #include "../unit/TestFiles.h"
-#include "render/ImageCompare.h"
-#include "render/Png.h"
 #include "RoadmapFixtures.h"
 #include "optimize/PlanningRun.h"
 #include "render/EglContext.h"
+#include "render/ImageCompare.h"
 #include "render/OrbitCamera.h"
+#include "render/Png.h"
 #include "render/RobotGeometry.h"
-#include "robot/Kinematics.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
+#include "robot/Kinematics.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceReplay.h"
 
@@ -56,8 +56,7 @@ void expectGolden(const std::string& name, const Frame& frame, bool perspective 
   ASSERT_TRUE(readPng(golden, expected).ok())
       << golden << " is missing or unreadable; write it with PIVOT_UPDATE_GOLDENS=1";
   const ImageDifference d = compareImages(actual, expected, kTolerance.maxChannel);
-  ASSERT_TRUE(d.sameSize) << name << ": the golden is " << expected.width << "x"
-                          << expected.height;
+  ASSERT_TRUE(d.sameSize) << name << ": the golden is " << expected.width << "x" << expected.height;
   if (matchesGolden(d, kTolerance)) return;
   const std::filesystem::path out = std::filesystem::path(PIVOT_TEST_OUTPUT);
   std::filesystem::create_directories(out);

@@ -13,8 +13,8 @@ namespace pivot::render::fixtures {
 /// steering's, as the planner records them.
 inline Trace everyRoadmapKind(const Scene& scene) {
   const ReedsSheppSteering rs(scene.planner.turning_radius);
-  const WalkingSteering walking(WalkingSettings{scene.planner.walk_turning_radius,
-                                                scene.planner.walk_linear_max, 0.3});
+  const WalkingSteering walking(
+      WalkingSettings{scene.planner.walk_turning_radius, scene.planner.walk_linear_max, 0.3});
   Trace t;
   const RoadmapRef object{RoadmapRef::Kind::Object, 0}, regrasp{RoadmapRef::Kind::Regrasp, 0},
       walk{RoadmapRef::Kind::Walk, 0}, g0{RoadmapRef::Kind::Grasp, 0},
@@ -27,8 +27,8 @@ inline Trace everyRoadmapKind(const Scene& scene) {
   t.edge(walk, 1, 1, 2, walking.path(w[1], w[2]).word(), walking.distance(w[1], w[2]));
 
   t.phase(Phase::Visibility);
-  const Pose2 o[6] = {scene.start,      scene.goal,        {3.0, 3.0, 0.3},
-                      {3.0, 1.0, -0.3}, {2.2, 2.7, 0.8},   {3.7, 2.4, 0.0}};
+  const Pose2 o[6] = {scene.start,      scene.goal,      {3.0, 3.0, 0.3},
+                      {3.0, 1.0, -0.3}, {2.2, 2.7, 0.8}, {3.7, 2.4, 0.0}};
   const NodeKind kinds[6] = {NodeKind::Start, NodeKind::Goal,      NodeKind::Guard,
                              NodeKind::Guard, NodeKind::Connector, NodeKind::Critical};
   for (int i = 0; i < 6; ++i) t.node(object, i, o[i], kinds[i]);

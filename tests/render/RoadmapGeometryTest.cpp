@@ -34,9 +34,8 @@ PlannedRun planOnePassage() {
 }
 
 std::vector<RoadmapRef> allRefs(int grasps) {
-  std::vector<RoadmapRef> refs = {{RoadmapRef::Kind::Object, 0},
-                                  {RoadmapRef::Kind::Regrasp, 0},
-                                  {RoadmapRef::Kind::Walk, 0}};
+  std::vector<RoadmapRef> refs = {
+      {RoadmapRef::Kind::Object, 0}, {RoadmapRef::Kind::Regrasp, 0}, {RoadmapRef::Kind::Walk, 0}};
   for (int g = 0; g < grasps; ++g) refs.push_back({RoadmapRef::Kind::Grasp, g});
   return refs;
 }
@@ -49,9 +48,9 @@ TEST(RoadmapGeometry, EveryEdgeIsDrawnAlongTheCurveThePlannerChecked) {
   for (const RoadmapRef& ref : allRefs(grasps)) {
     const RoadmapGeometry geometry(run.scene, ref, run.scene.planner.turning_radius);
     const Roadmap& roadmap = state.roadmap(ref);
-    const std::span<const PlanarPath> walks =
-        ref.kind == RoadmapRef::Kind::Regrasp ? std::span<const PlanarPath>(state.regraspWalks)
-                                              : std::span<const PlanarPath>();
+    const std::span<const PlanarPath> walks = ref.kind == RoadmapRef::Kind::Regrasp
+                                                  ? std::span<const PlanarPath>(state.regraspWalks)
+                                                  : std::span<const PlanarPath>();
     for (int e = 0; e < roadmap.edgeCount(); ++e) {
       const RoadmapEdge& edge = roadmap.edge(e);
       const PlanarPath curve = geometry.edgeCurve(roadmap, e, walks);
@@ -113,10 +112,10 @@ TEST(RoadmapGeometry, CurvesAreSampledRoundAndStraightsInOneStep) {
   const auto w = want.bytes();
   for (int c = 0; c < 3; ++c)
     if (std::abs(int(got[c]) - int(w[c])) > 6)
-      return ::testing::AssertionFailure() << "pixel (" << int(px) << ", " << int(py) << ") is "
-                                           << int(got[0]) << "," << int(got[1]) << ","
-                                           << int(got[2]) << ", expected " << int(w[0]) << ","
-                                           << int(w[1]) << "," << int(w[2]);
+      return ::testing::AssertionFailure()
+             << "pixel (" << int(px) << ", " << int(py) << ") is " << int(got[0]) << ","
+             << int(got[1]) << "," << int(got[2]) << ", expected " << int(w[0]) << "," << int(w[1])
+             << "," << int(w[2]);
   return ::testing::AssertionSuccess();
 }
 
@@ -139,7 +138,9 @@ TEST(RoadmapGeometry, NodeMarkersHaveTheirColoursWhereTheNodesAre) {
   ASSERT_TRUE(renderer->draw(*context, cam.view(), f).ok());
   Image image;
   ASSERT_TRUE(context->readPixels(image).ok());
-  auto at = [&](const Pose2& p, Rgba c) { return colourAt(image, cam.pixelX(p.x), cam.pixelY(p.y), c); };
+  auto at = [&](const Pose2& p, Rgba c) {
+    return colourAt(image, cam.pixelX(p.x), cam.pixelY(p.y), c);
+  };
   const Roadmap& object = state.object;
   EXPECT_TRUE(at(object.node(2).q, palette::kGuard));
   EXPECT_TRUE(at(object.node(4).q, palette::kConnector));
@@ -154,8 +155,10 @@ TEST(RoadmapGeometry, NodeMarkersHaveTheirColoursWhereTheNodesAre) {
   int ringPixels = 0;
   for (int dy = -4; dy <= 4; ++dy)
     for (int dx = -4; dx <= 4; ++dx)
-      ringPixels += colourAt(image, cam.pixelX(ring.x) + dx, cam.pixelY(ring.y) + dy,
-                             palette::kDiffusion) ? 1 : 0;
+      ringPixels +=
+          colourAt(image, cam.pixelX(ring.x) + dx, cam.pixelY(ring.y) + dy, palette::kDiffusion)
+              ? 1
+              : 0;
   EXPECT_GE(ringPixels, 4);
   // Turning the grasp roadmaps off leaves the floor where grasp 0's node was.
   f.layers.set(Layer::Grasps, false);

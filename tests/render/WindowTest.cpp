@@ -5,11 +5,11 @@
 #include <memory>
 
 #include "../unit/TestFiles.h"
-#include "render/ImageCompare.h"
-#include "render/Png.h"
 #include "render/EglContext.h"
 #include "render/GlfwWindow.h"
+#include "render/ImageCompare.h"
 #include "render/Palette.h"
+#include "render/Png.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
 #include "scene/SceneJson.h"

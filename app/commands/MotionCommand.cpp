@@ -1,0 +1,88 @@
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "Command.h"
+#include "SceneLoading.h"
+#include "motion/MotionGenerator.h"
+#include "motion/MotionJson.h"
+#include "plan/PlanJson.h"
+#include "robot/RobotModel.h"
+#include "scene/SceneJson.h"
+
+namespace pivot::app {
+
+namespace {
+
+struct MotionArgs {
+  std::string scene;
+  std::string plan;
+  std::string out;
+  double dt = 0.01;
+  bool no_timings = false;
+};
+
+int runMotion(const MotionArgs& args) {
+  auto loaded = loadCheckedScene(args.scene, std::cerr, true);
+  if (!loaded) return kBadInput;
+  const Scene& scene = loaded->scene;
+  Plan plan;
+  std::optional<RobotModel> model;
+  try {
+    plan = loadPlan(args.plan);
+    const auto urdf = resolveScenePath(scene, scene.robot.model);
+    if (!urdf)
+      throw InputError(args.scene + ": robot.model: file '" + scene.robot.model + "' not found");
+    model = RobotModel::load(*urdf);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  }
+
+  MotionSettings settings;
+  settings.dt = args.dt;
+  MotionResult result = generateMotion(scene, plan, *model, loaded->world, settings);
+  if (!result.ok) {
+    std::cout << args.plan << ": cannot be executed: " << result.message << "\n";
+    return kNotSolved;
+  }
+  Motion& motion = result.motion;
+  const double seconds = motion.summary.generation_time_s;  // shown even when left out
+  if (args.no_timings) motion.summary.generation_time_s = 0.0;
+  try {
+    saveMotion(motion, args.out);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  }
+  const MotionSummary& s = motion.summary;
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%s: %.1f s of motion, %d pivots, %d steps, hands within %.1f mm, ZMP %.1f cm "
+                "inside, generated in %.2f s (%.0fx real time) (%s)",
+                scene.name.c_str(), s.duration_s, s.pivots, s.steps, s.max_hand_error_m * 1000.0,
+                s.min_zmp_margin_m * 100.0, seconds, seconds > 0.0 ? s.duration_s / seconds : 0.0,
+                args.out.c_str());
+  std::cout << buf << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+void addMotionCommand(CLI::App& app, CommandRun& run) {
+  auto args = std::make_shared<MotionArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "motion",
+      "Turn a plan into HRP-2's whole-body motion (exit 0 written, 1 the plan cannot be "
+      "executed, 2 bad input)");
+  sub->add_option("SCENE", args->scene, "pivot-scene/1 file")->required();
+  sub->add_option("PLAN", args->plan, "pivot-plan/1 file, solved")->required();
+  sub->add_option("--out", args->out, "pivot-motion/1 file to write")->required();
+  sub->add_option("--dt", args->dt, "frame period, s (default 0.01)")
+      ->check(CLI::Range(0.001, 0.1));
+  sub->add_flag("--no-timings", args->no_timings,
+                "leave the generation time out of the file, so two runs give identical files");
+  sub->callback([&run, args] { run = [args] { return runMotion(*args); }; });
+}
+
+}  // namespace pivot::app

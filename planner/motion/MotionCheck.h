@@ -1,0 +1,67 @@
+#pragma once
+
+#include <string>
+
+#include "motion/FootstepPlanner.h"
+#include "motion/Motion.h"
+#include "robot/RobotModel.h"
+#include "scene/Scene.h"
+
+namespace pivot {
+
+class CollisionWorld;
+
+/// What a motion must satisfy (issue 6's checks).
+struct MotionCheckSettings {
+  /// While grasped, each hand stays this close to its contact point on the box, m.
+  double hand_tolerance_m = 0.01;
+  /// A contact point is on a side face of the box: this close to the face's plane, m.
+  double face_tolerance_m = 0.01;
+  /// The cart-table ZMP stays this far inside the support polygon, m.
+  double zmp_margin_m = 0.01;
+  /// A support foot moves less than this while it supports, m and rad.
+  double foot_slip_m = 1e-4;
+  double foot_slip_rad = 1e-3;
+  /// The stored CoM agrees with the one computed from the frame's configuration, m.
+  double com_tolerance_m = 1e-5;
+  /// Sole rectangle for the ZMP polygon and the floor checks (the URDF's soles), m.
+  double sole_length = 0.24;
+  double sole_width = 0.138;
+  /// Height of the prism that stands for a foot in the collision checks, m.
+  double foot_height = 0.12;
+};
+
+/// The checks' figures over a whole motion and the first violation, if any.
+struct MotionCheckReport {
+  bool ok = true;
+  /// The first violation: "t = 12.34 s (frame 1234): ..."; empty when ok.
+  std::string message;
+  int frame = -1;  ///< of the first violation
+  double max_hand_error_m = 0.0;
+  double min_zmp_margin_m = 0.0;
+  int joint_limit_violations = 0;
+  double max_foot_slip_m = 0.0;
+  double max_com_error_m = 0.0;
+  int grasp_periods = 0;
+  int box_checks = 0;   ///< box poses checked against the obstacles
+  int foot_checks = 0;  ///< sole poses checked against the obstacles and the box
+};
+
+/// Checks a motion on its own (nothing from the generator but the file's content): from each
+/// frame's configuration (forward kinematics of `model`, whose joints must be the motion's
+/// joint_names) it checks that, while grasped, each hand stays within hand_tolerance_m of a
+/// contact point fixed on a side face of the box; that feet in support do not move; that no
+/// joint leaves its limits; that the cart-table ZMP of the frames' CoM (cartTableZmp) stays
+/// inside the support polygon of the feet in contact with zmp_margin_m to spare; that the box,
+/// set flat about its supporting edge, and the soles are clear of the obstacles (the soles also
+/// of the box). The box is checked at every frame where it moved more than a millimetre, the
+/// soles where they moved.
+MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
+                              const RobotModel& model, const Motion& motion,
+                              const MotionCheckSettings& settings = {});
+
+/// The box's footprint pose: the 3D box pose rotated back about its lowest bottom edge until it
+/// stands flat, as a pose on the floor.
+Pose2 flatBoxPose(const Eigen::Isometry3d& box, double sx, double sy, double sz);
+
+}  // namespace pivot

@@ -1,0 +1,563 @@
+#include "motion/MotionGenerator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "collision/CollisionWorld.h"
+#include "robot/Hrp2.h"
+#include "robot/Kinematics.h"
+
+namespace pivot {
+
+namespace {
+
+// Joints the IK never moves: the head (it only looks) and the one-joint grippers (closed on
+// the box by force, not by position).
+constexpr const char* kLockedJoints[] = {"HEAD_JOINT0", "HEAD_JOINT1", "RARM_JOINT6",
+                                         "LARM_JOINT6"};
+// Iterations of the first solve, from the half-sitting posture at the waist's height.
+constexpr int kInitialIterations = 400;
+// The feet and the CoM must come out of every solve this exact, m.
+constexpr double kExactTolerance = 1e-7;
+
+std::string fmt(double x, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+std::string poseText(const Pose2& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", p.x, p.y, p.yaw);
+  return buf;
+}
+
+// "segment 2 (transfer)", or "plan" for what belongs to no segment.
+std::string segmentLabel(const Plan& plan, int segment) {
+  if (segment < 0 || segment >= static_cast<int>(plan.segments.size())) return "plan";
+  return "segment " + std::to_string(segment) +
+         (plan.segments[static_cast<std::size_t>(segment)].type == PlanSegment::Type::Transfer
+              ? " (transfer)"
+              : " (transit)");
+}
+
+double smoothStep(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+}
+
+enum class Hands { Free, Reach, Hold, Leave };
+
+// Where the box is during an interval: standing at `fixed` (sequence < 0), or at phase `phase`
+// of a pivoting sequence, moving through it (`moving`) or resting at fraction `u`.
+struct BoxState {
+  int sequence = -1;
+  int phase = 0;
+  bool moving = false;
+  double u = 0.0;
+  Eigen::Isometry3d fixed = Eigen::Isometry3d::Identity();
+};
+
+// A stretch of the motion with one action: standing (while the box pivots, the hands reach or
+// leave) or one step.
+struct Interval {
+  double t0 = 0.0, t1 = 0.0;
+  int segment = -1;
+  MotionPhase phase = MotionPhase::Walk;
+  Stance stance;  // the feet at t0
+  std::optional<Footstep> step;
+  BoxState box;
+  Hands hands = Hands::Free;
+  int contacts = -1;  // index of the sequence whose contact points the hands use
+  Eigen::Vector2d zmp0 = Eigen::Vector2d::Zero();  // reference ZMP at t0
+};
+
+// The plan cut into intervals; every failure names the segment and why.
+class Timeline {
+ public:
+  Timeline(const Scene& scene, const MotionSettings& settings, const FootprintFree& free)
+      : scene_(scene), s_(settings), free_(free) {}
+
+  bool build(const Plan& plan);
+
+  const std::string& message() const { return message_; }
+  int failedSegment() const { return failedSegment_; }
+  std::vector<Interval> intervals;
+  std::vector<PivotingSequence> sequences;
+  std::vector<MotionEvent> events;
+  int pivots = 0;
+  int steps = 0;
+  Stance start;
+
+ private:
+  bool fail(int segment, const std::string& why) {
+    failedSegment_ = segment;
+    message_ = segmentLabel(*plan_, segment) + ": " + why;
+    return false;
+  }
+  void stand(double duration, MotionPhase phase, Hands hands, const BoxState& box) {
+    Interval in;
+    in.t0 = now_;
+    in.t1 = now_ + duration;
+    in.segment = segment_;
+    in.phase = phase;
+    in.stance = stance_;
+    in.box = box;
+    in.hands = hands;
+    in.contacts = contacts_;
+    intervals.push_back(in);
+    now_ = in.t1;
+  }
+  bool walk(const FootstepPlan& fp, MotionPhase phase, Hands hands, const BoxState& box,
+            const std::string& what) {
+    if (!fp.ok) return fail(segment_, what + ": " + fp.message);
+    for (const Footstep& step : fp.steps) {
+      Interval in;
+      in.t0 = now_;
+      in.t1 = now_ + s_.footsteps.double_support_s + s_.footsteps.single_support_s;
+      in.segment = segment_;
+      in.phase = phase;
+      in.stance = stance_;
+      in.step = step;
+      in.box = box;
+      in.hands = hands;
+      in.contacts = contacts_;
+      intervals.push_back(in);
+      // The event is the lift-off, after the ZMP has moved onto the stance foot.
+      events.push_back({now_ + s_.footsteps.double_support_s, MotionEventType::Step,
+                        "segment " + std::to_string(segment_) + ": " + footName(step.foot) +
+                            " foot to " + poseText(step.to)});
+      stance_.foot(step.foot) = step.to;
+      now_ = in.t1;
+      ++steps;
+    }
+    return true;
+  }
+  bool walkTo(const Pose2& target, MotionPhase phase, Hands hands, const BoxState& box,
+              const std::string& what) {
+    return walk(stepsTo(stance_, target, s_.footsteps), phase, hands, box, what);
+  }
+  bool far(const Pose2& target) const {
+    const Pose2 c = stanceCenter(stance_);
+    return planarDistance(c, target) >= s_.step_trigger_m ||
+           angleDistance(c, target) >= s_.step_trigger_rad;
+  }
+  Pose2 hold(const Pose2& robot) const { return compose(robot, {s_.hold_offset, 0.0, 0.0}); }
+  Pose2 robotForEdge(const Pose2& edge) const {
+    return compose(edge, inverse(edgeInRobotFrame(scene_.robot)));
+  }
+  bool transfer(const PlanSegment& planned);
+  bool transit(const PlanSegment& planned);
+
+  const Scene& scene_;
+  const MotionSettings& s_;
+  const FootprintFree& free_;
+  std::string message_;
+  int failedSegment_ = -1;
+  const Plan* plan_ = nullptr;
+  double now_ = 0.0;
+  int segment_ = -1;
+  int contacts_ = -1;
+  Stance stance_;
+  BoxState box_;  // where the box stands between transfers
+  bool boxKnown_ = false;
+};
+
+bool Timeline::transfer(const PlanSegment& planned) {
+  PlanSegment seg = planned;
+  if (seg.samples.empty()) return fail(segment_, "no samples");
+  if (boxKnown_) {
+    // Pivot from where the last transfer really left the box (within its final tolerance of
+    // the plan), so the box never jumps while nobody holds it.
+    PlanSample& first = seg.samples.front();
+    first.object = flatBoxPose(
+        boxPoseAt(sequences[static_cast<std::size_t>(box_.sequence)], box_.phase, box_.u),
+        scene_.object_sx, scene_.object_sy, scene_.object_sz);
+    first.edge = edgePoseForGrasp(scene_, first.object, seg.grasp);
+    first.robot = robotPoseForGrasp(scene_, first.object, seg.grasp);
+  }
+  PivotingSequence seq = planPivoting(scene_, seg, free_, s_.pivoting);
+  if (!seq.ok) return fail(segment_, seq.message);
+  sequences.push_back(std::move(seq));
+  const int index = static_cast<int>(sequences.size()) - 1;
+  const PivotingSequence& sq = sequences.back();
+  const int n = sq.pivotCount();
+  auto resting = [&](int phase, double u) {
+    BoxState b;
+    b.sequence = index;
+    b.phase = phase;
+    b.u = u;
+    return b;
+  };
+  auto moving = [&](int phase) {
+    BoxState b = resting(phase, 0.0);
+    b.moving = true;
+    return b;
+  };
+
+  // Step up to the box, grasp it, tilt it.
+  contacts_ = -1;
+  if (!walkTo(hold(seg.samples.front().robot), MotionPhase::Walk, Hands::Free, resting(0, 0.0),
+              "stepping up to the box"))
+    return false;
+  contacts_ = index;
+  events.push_back(
+      {now_, MotionEventType::Grasp,
+       "segment " + std::to_string(segment_) + ": grasp " + std::to_string(seg.grasp)});
+  stand(s_.hands_time_s, MotionPhase::Grasp, Hands::Reach, resting(0, 0.0));
+  stand(s_.tilt_time_s, MotionPhase::Pivot, Hands::Hold, moving(0));
+
+  for (int i = 0; i < n; ++i) {
+    const Pivot& p = sq.pivots[static_cast<std::size_t>(i)];
+    const double duration =
+        std::max(s_.min_pivot_time_s,
+                 s_.pivot_time_s * std::abs(p.angle) / std::max(1e-9, s_.pivoting.max_angle));
+    // Where the robot stands for the box halfway through the pivot: the edge's yaw there is the
+    // path's heading, without the pivots' swing.
+    const Pose2 target = hold(robotForEdge(interpolateLinear(p.edgeBefore, p.edgeAfter, 0.5)));
+    // A box coming towards the robot (pulled) needs the step first, one going away after.
+    const bool towards = relative(stanceCenter(stance_), target).x < 0.0;
+    if (towards && far(target) &&
+        !walkTo(target, MotionPhase::Step, Hands::Hold, resting(i, 1.0),
+                "stepping back before pivot " + std::to_string(i + 1)))
+      return false;
+    events.push_back({now_, MotionEventType::Pivot,
+                      "segment " + std::to_string(segment_) + ": pivot " + std::to_string(i + 1) +
+                          " of " + std::to_string(n) + " about the " +
+                          (p.vertex == 0 ? "left" : "right") + " vertex by " + fmt(p.angle, 3) +
+                          " rad"});
+    stand(duration, MotionPhase::Pivot, Hands::Hold, moving(i + 1));
+    ++pivots;
+    if (!towards && far(target) &&
+        !walkTo(target, MotionPhase::Step, Hands::Hold, resting(i + 1, 1.0),
+                "stepping after pivot " + std::to_string(i + 1)))
+      return false;
+  }
+  stand(s_.tilt_time_s, MotionPhase::Pivot, Hands::Hold, moving(n + 1));
+  const Pose2 last = hold(robotForEdge(sq.end_edge));
+  if (far(last) && !walkTo(last, MotionPhase::Step, Hands::Hold, resting(n + 1, 1.0),
+                           "stepping to the segment's end"))
+    return false;
+  events.push_back(
+      {now_, MotionEventType::Release,
+       "segment " + std::to_string(segment_) + ": release grasp " + std::to_string(seg.grasp)});
+  stand(s_.hands_time_s, MotionPhase::Release, Hands::Leave, resting(n + 1, 1.0));
+  contacts_ = -1;
+  box_ = resting(n + 1, 1.0);
+  boxKnown_ = true;
+  return true;
+}
+
+bool Timeline::transit(const PlanSegment& seg) {
+  if (seg.samples.empty()) return fail(segment_, "no samples");
+  // From where the feet are to the walk's start, then the walk.
+  std::vector<Pose2> path;
+  const Pose2 from = stanceCenter(stance_);
+  const Pose2& first = seg.samples.front().robot;
+  const int lead = std::max(
+      1, static_cast<int>(
+             std::ceil(std::max(planarDistance(from, first), angleDistance(from, first)) / 0.01)));
+  for (int i = 0; i < lead; ++i)
+    path.push_back(interpolateLinear(from, first, static_cast<double>(i) / lead));
+  for (const PlanSample& sample : seg.samples) path.push_back(sample.robot);
+  return walk(stepsAlong(stance_, path, s_.footsteps), MotionPhase::Walk, Hands::Free, box_,
+              "walking");
+}
+
+bool Timeline::build(const Plan& plan) {
+  plan_ = &plan;
+  if (plan.status != PlanStatus::Solved)
+    return fail(-1, std::string("the plan is not solved (") + statusName(plan.status) + ")");
+  if (plan.segments.empty() || plan.segments.front().samples.empty())
+    return fail(-1, "the plan has no segments");
+  const PlanSample& first = plan.segments.front().samples.front();
+  stance_ = stanceAt(first.robot, s_.footsteps);
+  start = stance_;
+  box_.fixed = Eigen::Isometry3d::Identity();
+  box_.fixed.translation() = Eigen::Vector3d(first.object.x, first.object.y, scene_.object_sz / 2);
+  box_.fixed.linear() =
+      Eigen::AngleAxisd(first.object.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  segment_ = 0;
+  stand(s_.rest_time_s, MotionPhase::Walk, Hands::Free, box_);
+  for (int i = 0; i < static_cast<int>(plan.segments.size()); ++i) {
+    segment_ = i;
+    const PlanSegment& seg = plan.segments[static_cast<std::size_t>(i)];
+    const bool ok = seg.type == PlanSegment::Type::Transfer ? transfer(seg) : transit(seg);
+    if (!ok) return false;
+  }
+  stand(s_.rest_time_s, MotionPhase::Release, Hands::Free, box_);
+  return true;
+}
+
+// Sole centre of a foot, and the feet's midpoint.
+Eigen::Vector2d xy(const Pose2& p) {
+  return {p.x, p.y};
+}
+
+Eigen::Vector2d zmpAt(const Interval& in, double t, const FootstepSettings& fs) {
+  const double tau = t - in.t0;
+  if (in.step) {
+    const Eigen::Vector2d stance = xy(in.stance.foot(otherFoot(in.step->foot)));
+    return in.zmp0 + smoothStep(tau / fs.double_support_s) * (stance - in.zmp0);
+  }
+  const Eigen::Vector2d mid = (xy(in.stance.left) + xy(in.stance.right)) / 2.0;
+  return in.zmp0 + smoothStep(tau / fs.settle_s) * (mid - in.zmp0);
+}
+
+}  // namespace
+
+HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings) {
+  // In the edge frame the box spans x in [x0, x0 + depth] and y in [-width/2, width/2]; its side
+  // faces are y = +-width/2.
+  const double x0 = sequence.vertices[0].x();
+  const double halfWidth = (sequence.vertices[0] - sequence.vertices[1]).norm() / 2.0;
+  const double ys[2] = {sequence.vertices[0].y(), sequence.vertices[1].y()};
+  const Eigen::Isometry3d box0 =
+      boxPoseTilted({0.0, 0.0, 0.0}, sequence.object_in_edge, x0, sequence.object_height, 0.0);
+  const Eigen::Isometry3d inEdge = box0.inverse();
+  HandContacts c;
+  for (int h = 0; h < 2; ++h) {
+    const double side = ys[h] > 0.0 ? 1.0 : -1.0;
+    const Eigen::Vector3d point(x0 + settings.contact_inset, side * halfWidth,
+                                settings.contact_height);
+    c.points[static_cast<std::size_t>(h)] = inEdge * point;
+    c.normals[static_cast<std::size_t>(h)] = inEdge.linear() * Eigen::Vector3d(0.0, -side, 0.0);
+  }
+  return c;
+}
+
+MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotModel& model,
+                            const CollisionWorld& world, const MotionSettings& settings) {
+  const auto clockStart = std::chrono::steady_clock::now();
+  MotionResult result;
+  const FootstepSettings& fs = settings.footsteps;
+  auto failed = [&](int segment, std::string why) {
+    result.ok = false;
+    result.failed_segment = segment;
+    result.message = std::move(why);
+    return result;
+  };
+  if (!(settings.dt > 0.0)) return failed(-1, "the frame period must be > 0");
+
+  // 1. Intervals: pivots, steps, grasps and releases, one after the other.
+  const FootprintFree free = boxFootprintFree(world, scene);
+  Timeline timeline(scene, settings, free);
+  if (!timeline.build(plan)) return failed(timeline.failedSegment(), timeline.message());
+  std::vector<Interval>& intervals = timeline.intervals;
+  std::vector<HandContacts> contacts;
+  for (const PivotingSequence& seq : timeline.sequences)
+    contacts.push_back(handContacts(seq, settings));
+
+  // 2. The reference ZMP every control period, and the CoM that follows it.
+  intervals.front().zmp0 = (xy(timeline.start.left) + xy(timeline.start.right)) / 2.0;
+  for (std::size_t i = 1; i < intervals.size(); ++i)
+    intervals[i].zmp0 = zmpAt(intervals[i - 1], intervals[i - 1].t1, fs);
+  const double duration = intervals.back().t1;
+  const double period = settings.zmp.period;
+  const int periods = static_cast<int>(std::ceil(duration / period)) + 2;
+  std::vector<Eigen::Vector2d> reference(static_cast<std::size_t>(periods));
+  {
+    std::size_t k = 0;
+    for (int i = 0; i < periods; ++i) {
+      const double t = i * period;
+      while (k + 1 < intervals.size() && t >= intervals[k].t1) ++k;
+      reference[static_cast<std::size_t>(i)] =
+          zmpAt(intervals[k], std::min(t, intervals[k].t1), fs);
+    }
+  }
+  const ZmpPreviewController preview(settings.zmp);
+  const ZmpTrack track = preview.track(reference, intervals.front().zmp0);
+
+  // 3. Every frame by the prioritized IK, warm-started from the frame before.
+  const Eigen::VectorXd halfSitting = halfSittingPose(model);
+  std::vector<int> locked;
+  for (const char* name : kLockedJoints) {
+    const int j = model.jointIndex(name);
+    if (j >= 0 && model.joints()[static_cast<std::size_t>(j)].qIndex >= 0)
+      locked.push_back(model.joints()[static_cast<std::size_t>(j)].qIndex);
+  }
+  WholeBodyIk ik(model, halfSitting, locked, settings.ik);
+  // The feet, the CoM and the upright waist fix the legs; the posture is the upper body's.
+  Eigen::VectorXd postureWeights = Eigen::VectorXd::Ones(model.dof());
+  for (int j = 0; j < model.dof(); ++j) {
+    const std::string& name = model.jointNames()[static_cast<std::size_t>(j)];
+    if (name.rfind("RLEG", 0) == 0 || name.rfind("LLEG", 0) == 0) postureWeights[j] = 0.0;
+  }
+  ik.setPostureWeights(postureWeights);
+  Eigen::VectorXd costs = Eigen::VectorXd::Ones(model.dof());
+  for (const auto& [name, cost] :
+       {std::pair<const char*, double>{"CHEST_JOINT0", settings.chest_yaw_cost},
+        {"CHEST_JOINT1", settings.chest_pitch_cost}}) {
+    const int j = model.jointIndex(name);
+    if (j >= 0 && model.joints()[static_cast<std::size_t>(j)].qIndex >= 0)
+      costs[model.joints()[static_cast<std::size_t>(j)].qIndex] = cost;
+  }
+  ik.setJointCosts(costs);
+  const std::array<int, 4>& links = ik.frameLinks();
+
+  Motion& motion = result.motion;
+  motion.robot = scene.robot.model;
+  motion.dt = settings.dt;
+  motion.joint_names = model.jointNames();
+  motion.events = timeline.events;
+  const int frameCount = static_cast<int>(std::floor(duration / settings.dt + 1e-9)) + 1;
+  motion.frames.reserve(static_cast<std::size_t>(frameCount));
+
+  Eigen::Isometry3d base = solePose(stanceCenter(timeline.start));
+  base.translation().z() = kHrp2HalfSittingWaistHeight;
+  Eigen::VectorXd q = halfSitting;
+  std::array<Eigen::Vector3d, 2> restInStance{};  // free hands, in the stance frame
+  std::array<Eigen::Vector3d, 2> handStart{};     // where a reach or a leave began
+  std::size_t cursor = 0;
+  std::size_t startedInterval = static_cast<std::size_t>(-1);
+  WholeBodyTargets targets;
+  targets.posture = halfSitting;
+  for (int i = 0; i < frameCount; ++i) {
+    const double t = i * settings.dt;
+    while (cursor + 1 < intervals.size() && t >= intervals[cursor].t1) ++cursor;
+    const Interval& in = intervals[cursor];
+    const double tau = t - in.t0;
+
+    // Feet.
+    Stance feet = in.stance;
+    targets.support = {true, true};
+    Support support = Support::Double;
+    if (in.step && tau >= fs.double_support_s) {
+      const double u = (tau - fs.double_support_s) / fs.single_support_s;
+      const Eigen::Isometry3d swing = swingFootPose(*in.step, u, fs);
+      const int f = static_cast<int>(in.step->foot);
+      targets.support[static_cast<std::size_t>(f)] = false;
+      support = in.step->foot == Foot::Left ? Support::Right : Support::Left;
+      targets.feet[static_cast<std::size_t>(f)] = swing;
+      targets.feet[static_cast<std::size_t>(1 - f)] =
+          solePose(in.stance.foot(otherFoot(in.step->foot)));
+      feet.foot(in.step->foot) = {swing.translation().x(), swing.translation().y(),
+                                  std::atan2(swing.linear()(1, 0), swing.linear()(0, 0))};
+    } else {
+      targets.feet = {solePose(in.stance.left), solePose(in.stance.right)};
+    }
+    targets.waist_yaw = stanceCenter(feet).yaw;
+
+    // CoM: the cart-table state between control periods, integrated exactly (constant jerk).
+    const std::size_t k =
+        std::min(track.com.size() - 1, static_cast<std::size_t>(std::floor(t / period + 1e-9)));
+    const double d = t - static_cast<double>(k) * period;
+    const Eigen::Vector2d c = track.com[k].head<2>() + track.velocity[k] * d +
+                              track.acceleration[k] * (d * d / 2.0) +
+                              track.jerk[k] * (d * d * d / 6.0);
+    targets.com = Eigen::Vector3d(c.x(), c.y(), settings.zmp.com_height);
+
+    // Box and hands.
+    const BoxState& b = in.box;
+    Eigen::Isometry3d object = b.fixed;
+    if (b.sequence >= 0) {
+      const double u = b.moving ? smoothStep(tau / (in.t1 - in.t0)) : b.u;
+      object = boxPoseAt(timeline.sequences[static_cast<std::size_t>(b.sequence)], b.phase, u);
+    }
+    const Eigen::Isometry3d stanceFrame = solePose(stanceCenter(in.stance));
+    if (cursor != startedInterval) {
+      startedInterval = cursor;
+      for (int h = 0; h < 2; ++h)
+        handStart[static_cast<std::size_t>(h)] =
+            ik.linkPoses().empty() ? Eigen::Vector3d::Zero()
+                                   : Eigen::Vector3d(ik.linkPoses()[links[2 + h]].translation());
+    }
+    for (int h = 0; h < 2; ++h) {
+      auto& hand = targets.hands[static_cast<std::size_t>(h)];
+      auto& normal = targets.palm_normals[static_cast<std::size_t>(h)];
+      hand.reset();
+      normal.reset();
+      if (in.hands == Hands::Free || in.contacts < 0) continue;
+      const HandContacts& hc = contacts[static_cast<std::size_t>(in.contacts)];
+      const Eigen::Vector3d point = object * hc.points[static_cast<std::size_t>(h)];
+      const Eigen::Vector3d inward = object.linear() * hc.normals[static_cast<std::size_t>(h)];
+      const Eigen::Vector3d away = point - settings.hand_clearance * inward;
+      const Eigen::Vector3d rest = stanceFrame * restInStance[static_cast<std::size_t>(h)];
+      const double u = std::clamp(tau / (in.t1 - in.t0), 0.0, 1.0);
+      if (in.hands == Hands::Hold) {
+        hand = point;
+        normal = inward;
+      } else if (in.hands == Hands::Reach) {
+        const Eigen::Vector3d& from = handStart[static_cast<std::size_t>(h)];
+        hand = u < 0.5 ? Eigen::Vector3d(from + smoothStep(2.0 * u) * (away - from))
+                       : Eigen::Vector3d(away + smoothStep(2.0 * u - 1.0) * (point - away));
+        normal = inward;
+      } else {
+        const Eigen::Vector3d& from = handStart[static_cast<std::size_t>(h)];
+        hand = u < 0.5 ? Eigen::Vector3d(from + smoothStep(2.0 * u) * (away - from))
+                       : Eigen::Vector3d(away + smoothStep(2.0 * u - 1.0) * (rest - away));
+        normal = inward;
+      }
+    }
+
+    const WholeBodyIkReport r =
+        ik.solve(targets, base, q, i == 0 ? kInitialIterations : 0, i == 0 ? 0.0 : settings.dt);
+    if (i == 0) {
+      // The free hands' rest places, from the converged standing posture.
+      for (int h = 0; h < 2; ++h)
+        restInStance[static_cast<std::size_t>(h)] =
+            stanceFrame.inverse() * ik.linkPoses()[links[2 + h]].translation();
+    }
+    // The IK's shortfalls, said as what the robot cannot do.
+    const std::string where = segmentLabel(plan, in.segment) + ": t = " + fmt(t, 2) + " s: ";
+    if (r.feet_error > kExactTolerance)
+      return failed(in.segment, where + "the feet cannot be placed (" +
+                                    fmt(r.feet_error * 1000.0, 2) + " mm off)");
+    if (r.com_error > kExactTolerance)
+      return failed(in.segment, where + "the centre of mass cannot follow its trajectory (" +
+                                    fmt(r.com_error * 1000.0, 2) + " mm off)");
+    if (in.hands == Hands::Hold) {
+      const double worst = std::max(r.hand_error[0], r.hand_error[1]);
+      if (worst > settings.checks.hand_tolerance_m)
+        return failed(in.segment, where + "the " +
+                                      (r.hand_error[0] >= r.hand_error[1] ? "left" : "right") +
+                                      " hand cannot reach its contact point on the box (" +
+                                      fmt(worst * 100.0, 1) + " cm away)");
+    }
+
+    MotionFrame frame;
+    frame.t = t;
+    frame.base = base;
+    frame.q = q;
+    frame.object = object;
+    frame.com = centerOfMass(model, ik.linkPoses());
+    frame.support = support;
+    frame.grasp = in.hands == Hands::Hold;
+    frame.phase = in.phase;
+    motion.frames.push_back(std::move(frame));
+  }
+
+  // 4. The ZMP the frames' CoM makes, then every check.
+  std::vector<Eigen::Vector3d> coms;
+  coms.reserve(motion.frames.size());
+  for (const MotionFrame& f : motion.frames) coms.push_back(f.com);
+  const std::vector<Eigen::Vector2d> zmp = cartTableZmp(coms, settings.dt, settings.zmp.gravity);
+  for (std::size_t i = 0; i < zmp.size(); ++i) motion.frames[i].zmp = zmp[i];
+
+  result.checks = checkMotion(scene, world, model, motion, settings.checks);
+  MotionSummary& summary = motion.summary;
+  summary.duration_s = motion.frames.back().t;
+  summary.pivots = timeline.pivots;
+  summary.steps = timeline.steps;
+  summary.max_hand_error_m = result.checks.max_hand_error_m;
+  summary.min_zmp_margin_m = result.checks.min_zmp_margin_m;
+  summary.joint_limit_violations = result.checks.joint_limit_violations;
+  summary.generation_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
+  if (!result.checks.ok) {
+    const int frame = std::max(0, result.checks.frame);
+    std::size_t k = 0;
+    const double t = motion.frames[static_cast<std::size_t>(frame)].t;
+    while (k + 1 < intervals.size() && t >= intervals[k].t1) ++k;
+    const int segment = intervals[k].segment;
+    return failed(segment, segmentLabel(plan, segment) +
+                               ": the motion fails its checks: " + result.checks.message);
+  }
+  result.ok = true;
+  return result;
+}
+
+}  // namespace pivot
