@@ -111,6 +111,22 @@ void GuiApp::edited(const Scene& before) {
   afterChange();
 }
 
+bool GuiApp::undo() {
+  if (!state_.history.undo(state_.scene)) return false;
+  ++state_.version;
+  state_.dirty = true;
+  afterChange();
+  return true;
+}
+
+bool GuiApp::redo() {
+  if (!state_.history.redo(state_.scene)) return false;
+  ++state_.version;
+  state_.dirty = true;
+  afterChange();
+  return true;
+}
+
 void GuiApp::afterChange() {
   Scene& s = state_.scene;
   // Face grasps follow the box's size and the robot's footprint.

@@ -144,6 +144,9 @@ class GuiApp {
   Eigen::Vector2d pixelOf(double x, double y) const;
   /// Applies a finished edit: records `before` for undo, marks the document and the plan.
   void edited(const Scene& before);
+  /// Takes back the latest edit (or puts it back); false when there is none.
+  bool undo();
+  bool redo();
 
  private:
   void afterChange();

@@ -105,18 +105,8 @@ void GuiApp::shortcuts() {
   if (io.WantTextInput) return;
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-  if (ctrl && pressed(keys::kZ)) {
-    if (shift ? state_.history.redo(state_.scene) : state_.history.undo(state_.scene)) {
-      ++state_.version;
-      state_.dirty = true;
-      afterChange();
-    }
-  }
-  if (ctrl && pressed(keys::kY) && state_.history.redo(state_.scene)) {
-    ++state_.version;
-    state_.dirty = true;
-    afterChange();
-  }
+  if (ctrl && pressed(keys::kZ)) shift ? redo() : undo();
+  if (ctrl && pressed(keys::kY)) redo();
   if (ctrl && pressed(keys::kS)) {
     if (state_.path.empty())
       state_.status = "save: the scene has no file yet; type one beside Save As";
@@ -165,18 +155,8 @@ void GuiApp::menuBar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state_.history.canUndo()) &&
-        state_.history.undo(state_.scene)) {
-      ++state_.version;
-      state_.dirty = true;
-      afterChange();
-    }
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state_.history.canRedo()) &&
-        state_.history.redo(state_.scene)) {
-      ++state_.version;
-      state_.dirty = true;
-      afterChange();
-    }
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state_.history.canUndo())) undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state_.history.canRedo())) redo();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -353,17 +333,9 @@ void GuiApp::scenePanel() {
       save();
   }
   ImGui::SameLine();
-  if (button("Undo") && state_.history.undo(state_.scene)) {
-    ++state_.version;
-    state_.dirty = true;
-    afterChange();
-  }
+  if (button("Undo")) undo();
   ImGui::SameLine();
-  if (button("Redo") && state_.history.redo(state_.scene)) {
-    ++state_.version;
-    state_.dirty = true;
-    afterChange();
-  }
+  if (button("Redo")) redo();
 }
 
 void GuiApp::obstaclePanel() {
