@@ -256,7 +256,8 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand(
       "render",
-      "Draw a scene, and a plan, a trace step or a playback time, to a PNG without a display "
+      "Draw a scene, and a plan, a trace step, a playback time or a motion frame, to a PNG "
+      "without a display "
       "(exit 0 written, 2 bad input, 3 no EGL display)");
   sub->add_option("SCENE", args->scene, "pivot-scene/1 file")->required();
   sub->add_option("--plan", args->plan, "pivot-plan/1 file to draw over the scene");
