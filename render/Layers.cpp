@@ -23,6 +23,20 @@ LayerSet LayerSet::defaults() {
   return s;
 }
 
+bool LayerSet::showsRoadmap(const RoadmapRef& ref) const {
+  switch (ref.kind) {
+    case RoadmapRef::Kind::Object:
+      return has(Layer::Object);
+    case RoadmapRef::Kind::Regrasp:
+      return has(Layer::Regrasp);
+    case RoadmapRef::Kind::Walk:
+      return has(Layer::Walk);
+    case RoadmapRef::Kind::Grasp:
+      return has(Layer::Grasps) && showsGrasp(ref.grasp);
+  }
+  return false;
+}
+
 void LayerSet::set(Layer l, bool on) {
   if (on)
     bits |= static_cast<std::uint32_t>(l);

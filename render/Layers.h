@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "trace/Trace.h"
+
 namespace pivot::render {
 
 /// What a picture may show; each can be turned on and off (`--layers`, the GUI's toggles).
@@ -34,6 +36,8 @@ struct LayerSet {
   bool has(Layer l) const { return (bits & static_cast<std::uint32_t>(l)) != 0; }
   void set(Layer l, bool on);
   bool showsGrasp(int g) const { return (grasps >> (g < 63 ? g : 63)) & 1u; }
+  /// Whether the roadmap's layer (and, for a grasp roadmap, its grasp) is shown.
+  bool showsRoadmap(const RoadmapRef& ref) const;
 };
 
 /// The layer's name in `--layers`: grid, obstacles, boxes, object, grasps, regrasp, walk,

@@ -15,6 +15,17 @@ RobotGeometry::RobotGeometry(const RobotModel& model) : model_(&model) {
   }
 }
 
+void RobotGeometry::build(const Eigen::Isometry3d& base, const Eigen::VectorXd& q,
+                          DrawList& out) const {
+  build(forwardKinematics(*model_, base, q), out);
+}
+
+void RobotGeometry::build(const Motion& motion, const MotionFrame& frame, DrawList& out) const {
+  build(frame.base,
+        configurationByName(*model_, motion.joint_names, frame.q, standingConfiguration(*model_)),
+        out);
+}
+
 void RobotGeometry::build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawList& out) const {
   const auto& links = model_->links();
   for (std::size_t l = 0; l < links.size() && l < linkPoses.size(); ++l) {

@@ -6,6 +6,7 @@
 #include "DrawList.h"
 #include "collision/MeshLoader.h"
 #include "geometry/Pose2.h"
+#include "motion/Motion.h"
 #include "robot/RobotModel.h"
 
 namespace pivot::render {
@@ -20,6 +21,10 @@ class RobotGeometry {
   /// Appends every visual placed by `linkPoses` (world pose of each link, as
   /// forwardKinematics gives them), lit, in the URDF's colours.
   void build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawList& out) const;
+  /// The same at root pose `base` and configuration q (the model's joint order).
+  void build(const Eigen::Isometry3d& base, const Eigen::VectorXd& q, DrawList& out) const;
+  /// The robot as a whole-body motion's frame has it (joints named by the motion).
+  void build(const Motion& motion, const MotionFrame& frame, DrawList& out) const;
 
  private:
   const RobotModel* model_;

@@ -56,20 +56,6 @@ Eigen::Matrix4f pixelsToClip(Size viewport) {
   return m;
 }
 
-bool roadmapShown(const LayerSet& layers, const RoadmapRef& ref) {
-  switch (ref.kind) {
-    case RoadmapRef::Kind::Object:
-      return layers.has(Layer::Object);
-    case RoadmapRef::Kind::Regrasp:
-      return layers.has(Layer::Regrasp);
-    case RoadmapRef::Kind::Walk:
-      return layers.has(Layer::Walk);
-    case RoadmapRef::Kind::Grasp:
-      return layers.has(Layer::Grasps) && layers.showsGrasp(ref.grasp);
-  }
-  return false;
-}
-
 bool graspsDrawn(const Frame& f) {
   if (f.roadmaps == nullptr || !f.layers.has(Layer::Grasps)) return false;
   for (std::size_t g = 0; g < f.roadmaps->grasps.size(); ++g)
@@ -248,7 +234,7 @@ std::vector<std::size_t> SceneRenderer::edgeCounts(const Frame& f) const {
   if (f.roadmaps == nullptr) return counts;
   for (std::size_t i = 0; i < roadmaps_.size(); ++i) {
     const RoadmapGeometry& g = roadmaps_[i].geometry;
-    if (!roadmapShown(f.layers, g.ref())) continue;
+    if (!f.layers.showsRoadmap(g.ref())) continue;
     const Roadmap& roadmap = f.roadmaps->roadmap(g.ref());
     counts[i] = g.counts(roadmap.nodeCount(), roadmap.edgeCount()).lines;
   }
@@ -404,7 +390,7 @@ Status SceneRenderer::draw(RenderContext& context, const CameraView& camera, con
       const RoadmapRef& ref = d.geometry.ref();
       const Roadmap& roadmap = f.roadmaps->roadmap(ref);
       const auto counts = d.geometry.counts(roadmap.nodeCount(), roadmap.edgeCount());
-      if (roadmapShown(f.layers, ref)) d.batch->drawMarkers(counts.markers);
+      if (f.layers.showsRoadmap(ref)) d.batch->drawMarkers(counts.markers);
       if (ref.kind == RoadmapRef::Kind::Grasp && f.layers.has(Layer::Diffusion) &&
           f.layers.showsGrasp(ref.grasp))
         d.diffusion->drawMarkers(counts.diffusionMarkers);

@@ -13,7 +13,6 @@
 #include "render/Png.h"
 #include "render/RobotGeometry.h"
 #include "render/SceneRenderer.h"
-#include "robot/Kinematics.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceJson.h"
 
@@ -29,15 +28,11 @@ struct DemoArgs {
 // One picture of the contact sheet: the motion's frame at time t, seen from behind the robot.
 render::Status renderMotionFrame(render::SceneRenderer& renderer, render::EglContext& context,
                                  const Scene& scene, const Plan& plan, const Motion& motion,
-                                 const RobotModel& model, const render::RobotGeometry& body,
-                                 double t, const std::string& caption, render::Image& out) {
-  const std::size_t k =
-      std::min(motion.frames.size() - 1, static_cast<std::size_t>(std::lround(t / motion.dt)));
-  const MotionFrame& frame = motion.frames[k];
+                                 const render::RobotGeometry& body, double t,
+                                 const std::string& caption, render::Image& out) {
+  const MotionFrame& frame = frameAt(motion, t);
   render::DrawList robot;
-  const Eigen::VectorXd q = render::configurationByName(model, motion.joint_names, frame.q,
-                                                        render::standingConfiguration(model));
-  body.build(forwardKinematics(model, frame.base, q), robot);
+  body.build(motion, frame, robot);
   render::Frame f;
   f.scene = &scene;
   f.plan = &plan;
@@ -136,8 +131,8 @@ int runDemo(const DemoArgs& args) {
       std::snprintf(caption, sizeof caption, "%s, t = %.1f s", moments[i].second.c_str(),
                     moments[i].first);
       render::Image picture;
-      s = renderMotionFrame(*renderer, *context, scene, plan, motion.motion, model, body,
-                            moments[i].first, caption, picture);
+      s = renderMotionFrame(*renderer, *context, scene, plan, motion.motion, body, moments[i].first,
+                            caption, picture);
       if (!s.ok()) break;
       const int ox = static_cast<int>(i) % columns * tile.width,
                 oy = static_cast<int>(i) / columns * tile.height;

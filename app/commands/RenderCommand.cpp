@@ -15,7 +15,6 @@
 #include "render/RobotGeometry.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
-#include "robot/Kinematics.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceJson.h"
 #include "trace/TraceReplay.h"
@@ -183,18 +182,13 @@ int runRender(const RenderArgs& args) {
   std::optional<Eigen::Isometry3d> boxPose;
   if (motion && layers.has(render::Layer::Robot)) {
     // The motion's frame at --time: the robot as the whole-body motion has it, the box tilted.
-    const std::size_t k =
-        std::min(motion->frames.size() - 1,
-                 static_cast<std::size_t>(std::lround(args.time.value_or(0.0) / motion->dt)));
-    const MotionFrame& frame = motion->frames[k];
+    const MotionFrame& frame = frameAt(*motion, args.time.value_or(0.0));
     boxPose = frame.object;
     try {
       const auto urdf = resolveScenePath(scene, motion->robot);
       if (!urdf) throw InputError(args.motion + ": robot: file '" + motion->robot + "' not found");
       const RobotModel model = RobotModel::load(*urdf);
-      const Eigen::VectorXd q = render::configurationByName(model, motion->joint_names, frame.q,
-                                                            render::standingConfiguration(model));
-      render::RobotGeometry(model).build(forwardKinematics(model, frame.base, q), robotBody);
+      render::RobotGeometry(model).build(*motion, frame, robotBody);
     } catch (const InputError& e) {
       std::cerr << "pivot render: " << e.what() << "\n";
       return kBadInput;
@@ -208,8 +202,7 @@ int runRender(const RenderArgs& args) {
       const render::RobotGeometry body(model);
       const Eigen::VectorXd q = render::standingConfiguration(model);
       const PlanState state = PlanPlayback(*plan).at(*args.time);
-      body.build(forwardKinematics(model, render::standingBase(model, q, state.robot), q),
-                 robotBody);
+      body.build(render::standingBase(model, q, state.robot), q, robotBody);
     } catch (const InputError& e) {
       std::cerr << "pivot render: warning: " << e.what() << "; drawing the robot's footprint\n";
     }

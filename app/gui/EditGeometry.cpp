@@ -122,12 +122,11 @@ Selection pickAt(const Scene& scene, const Eigen::Vector2d& point, MeshExtents& 
 }
 
 std::vector<EditHandle> handlesOf(const Scene& scene, const Selection& s, double metersPerPixel,
-                                  double handlePx) {
+                                  double handlePx, MeshExtents& meshes) {
   std::vector<EditHandle> out;
   if (s.kind == Selection::Kind::None) return out;
-  MeshExtents none;
   const Pose2 p = selectionPose(scene, s);
-  const Eigen::Vector2d size = selectionSize(scene, s, none);
+  const Eigen::Vector2d size = selectionSize(scene, s, meshes);
   const Pose2 yaw = compose(p, {size.x() / 2 + handlePx * metersPerPixel, 0.0, 0.0});
   out.push_back({EditHandle::Kind::Yaw, 0, {yaw.x, yaw.y}});
   const bool box =
@@ -143,8 +142,8 @@ std::vector<EditHandle> handlesOf(const Scene& scene, const Selection& s, double
 }
 
 EditHandle handleAt(const Scene& scene, const Selection& s, const Eigen::Vector2d& point,
-                    double metersPerPixel, double handlePx, double pickPx) {
-  for (const EditHandle& h : handlesOf(scene, s, metersPerPixel, handlePx))
+                    double metersPerPixel, double handlePx, double pickPx, MeshExtents& meshes) {
+  for (const EditHandle& h : handlesOf(scene, s, metersPerPixel, handlePx, meshes))
     if ((h.at - point).norm() <= pickPx * metersPerPixel) return h;
   return {};
 }

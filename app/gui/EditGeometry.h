@@ -37,10 +37,10 @@ struct EditHandle {
 };
 /// Handles sit `handlePx` pixels beyond the object (yaw) and on its corners.
 std::vector<EditHandle> handlesOf(const Scene& scene, const Selection& s, double metersPerPixel,
-                                  double handlePx);
+                                  double handlePx, MeshExtents& meshes);
 /// The handle within `pickPx` of a floor point, if any.
 EditHandle handleAt(const Scene& scene, const Selection& s, const Eigen::Vector2d& point,
-                    double metersPerPixel, double handlePx, double pickPx);
+                    double metersPerPixel, double handlePx, double pickPx, MeshExtents& meshes);
 /// Moves one corner of a box obstacle to `point`, the opposite corner staying where it was.
 void resizeSelection(Scene& scene, const Selection& s, int corner, const Eigen::Vector2d& point);
 

@@ -15,7 +15,6 @@
 #include "collision/Assembly.h"
 #include "render/Palette.h"
 #include "render/RoadmapGeometry.h"
-#include "robot/Kinematics.h"
 #include "scene/SceneJson.h"
 
 namespace pivot::app {
@@ -276,18 +275,12 @@ std::optional<GuiState::NodeRef> GuiApp::nodeNear(double px, double py) const {
   const RoadmapState& rs = state_.cursor->state();
   std::optional<GuiState::NodeRef> best;
   double bestD = kPickPx;
-  std::vector<RoadmapRef> refs = {{RoadmapRef::Kind::Object, 0}, {RoadmapRef::Kind::Regrasp, 0}};
-  if (state_.layers.has(render::Layer::Walk)) refs.push_back({RoadmapRef::Kind::Walk, 0});
+  std::vector<RoadmapRef> refs = {
+      {RoadmapRef::Kind::Object, 0}, {RoadmapRef::Kind::Regrasp, 0}, {RoadmapRef::Kind::Walk, 0}};
   for (int g = 0; g < static_cast<int>(rs.grasps.size()); ++g)
     refs.push_back({RoadmapRef::Kind::Grasp, g});
   for (const RoadmapRef& ref : refs) {
-    const bool shown =
-        (ref.kind == RoadmapRef::Kind::Object && state_.layers.has(render::Layer::Object)) ||
-        (ref.kind == RoadmapRef::Kind::Regrasp && state_.layers.has(render::Layer::Regrasp)) ||
-        ref.kind == RoadmapRef::Kind::Walk ||
-        (ref.kind == RoadmapRef::Kind::Grasp && state_.layers.has(render::Layer::Grasps) &&
-         state_.layers.showsGrasp(ref.grasp));
-    if (!shown) continue;
+    if (!state_.layers.showsRoadmap(ref)) continue;
     const render::RoadmapGeometry where(state_.scene, ref, state_.header.turning_radius);
     const Roadmap& r = rs.roadmap(ref);
     for (int i = 0; i < r.nodeCount(); ++i) {
@@ -366,7 +359,8 @@ void GuiApp::viewportInput() {
     if (state_.mode == GuiMode::Debug) {
       state_.picked = state_.hovered;
     } else if (state_.mode == GuiMode::Edit) {
-      const EditHandle h = handleAt(state_.scene, state_.selection, world, mpp, kHandlePx, kPickPx);
+      const EditHandle h =
+          handleAt(state_.scene, state_.selection, world, mpp, kHandlePx, kPickPx, meshExtents_);
       if (h.kind != EditHandle::Kind::None) {
         drag_.mode = h.kind == EditHandle::Kind::Yaw ? Drag::Mode::Rotate : Drag::Mode::Resize;
         drag_.corner = h.corner;
@@ -445,16 +439,12 @@ render::Status GuiApp::drawViewport() {
   render::DrawList robotBody;
   if (const Motion* m = currentMotion(); m && state_.mode == GuiMode::Playback) {
     // The whole-body motion's frame: HRP-2 as the IK made it, the box tilted.
-    const std::size_t k =
-        std::min(m->frames.size() - 1, static_cast<std::size_t>(std::lround(state_.time / m->dt)));
-    const MotionFrame& frame = m->frames[k];
+    const MotionFrame& frame = frameAt(*m, state_.time);
     f.box = frame.object;
     // In perspective the camera follows the robot.
     state_.orbit.target = {frame.base.translation().x(), frame.base.translation().y(), 0.6};
     if (robot_ && robotGeometry_ && state_.layers.has(render::Layer::Robot)) {
-      const Eigen::VectorXd q = render::configurationByName(*robot_, m->joint_names, frame.q,
-                                                            render::standingConfiguration(*robot_));
-      robotGeometry_->build(forwardKinematics(*robot_, frame.base, q), robotBody);
+      robotGeometry_->build(*m, frame, robotBody);
       f.robot = &robotBody;
     }
   } else if (state_.mode == GuiMode::Playback && showPlan) {
@@ -462,10 +452,8 @@ render::Status GuiApp::drawViewport() {
     const PlanState at = PlanPlayback(*state_.plan).at(state_.time);
     state_.orbit.target = {at.robot.x, at.robot.y, 0.6};
     if (robot_ && robotGeometry_ && state_.layers.has(render::Layer::Robot)) {
-      const PlanState ps = PlanPlayback(*state_.plan).at(state_.time);
       const Eigen::VectorXd q = render::standingConfiguration(*robot_);
-      robotGeometry_->build(
-          forwardKinematics(*robot_, render::standingBase(*robot_, q, ps.robot), q), robotBody);
+      robotGeometry_->build(render::standingBase(*robot_, q, at.robot), q, robotBody);
       f.robot = &robotBody;
     }
   }
@@ -513,7 +501,8 @@ void GuiApp::buildOverlay(render::DrawList& out) const {
     const Eigen::Vector2d size = selectionSize(state_.scene, state_.selection, meshExtents_);
     const render::Rgba sel{0.10f, 0.55f, 0.95f, 1.0f};
     outline(p, size.x() + 4 * mpp, size.y() + 4 * mpp, sel);
-    for (const EditHandle& h : handlesOf(state_.scene, state_.selection, mpp, kHandlePx)) {
+    for (const EditHandle& h :
+         handlesOf(state_.scene, state_.selection, mpp, kHandlePx, meshExtents_)) {
       if (h.kind == EditHandle::Kind::Yaw) {
         out.line({p.x, p.y, 0.03}, {h.at.x(), h.at.y(), 0.03}, sel);
         out.marker(h.at.x(), h.at.y(), 0.05, render::MarkerShape::Disc, 11, sel);

@@ -187,14 +187,7 @@ void GuiApp::leftPanel() {
                                                     {"Playback", GuiMode::Playback},
                                                     {"Stats", GuiMode::Stats}};
     for (const auto& [name, mode] : tabs) {
-      // A script (or a jump from the regrasp list) may switch tabs: select it once.
-      ImGuiTabItemFlags flags = 0;
-      if (auto it = state_.scriptedValues.find(std::string("tab:") + name);
-          it != state_.scriptedValues.end()) {
-        flags = ImGuiTabItemFlags_SetSelected;
-        state_.scriptedValues.erase(it);
-      }
-      const bool open = ImGui::BeginTabItem(name, nullptr, flags);
+      const bool open = ImGui::BeginTabItem(name);
       const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
       state_.widgets[name] = {a.x, a.y, b.x, b.y};
       if (!open) continue;
@@ -549,9 +542,7 @@ void GuiApp::playbackPanel() {
   }
   if (!state_.motionMessage.empty()) ImGui::TextWrapped("%s", state_.motionMessage.c_str());
   if (motion) {
-    const std::size_t k = std::min(motion->frames.size() - 1,
-                                   static_cast<std::size_t>(std::lround(state_.time / motion->dt)));
-    const MotionFrame& f = motion->frames[k];
+    const MotionFrame& f = frameAt(*motion, state_.time);
     ImGui::Text("%s, support %s, %s", motionPhaseName(f.phase), supportName(f.support),
                 f.grasp ? "holding the box" : "hands free");
     ImGui::Text("CoM (%.2f, %.2f, %.2f)  ZMP (%.2f, %.2f)", f.com.x(), f.com.y(), f.com.z(),

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -80,5 +82,12 @@ struct Motion {
   std::vector<MotionEvent> events;
   MotionSummary summary;
 };
+
+/// The frame at time t (the nearest one, clamped to the motion); the motion must have frames.
+inline const MotionFrame& frameAt(const Motion& motion, double t) {
+  const double k =
+      std::clamp(std::round(t / motion.dt), 0.0, static_cast<double>(motion.frames.size() - 1));
+  return motion.frames[static_cast<std::size_t>(k)];
+}
 
 }  // namespace pivot

@@ -18,7 +18,6 @@
 #include "render/RobotGeometry.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
-#include "robot/Kinematics.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceReplay.h"
 
@@ -153,14 +152,12 @@ TEST(Golden, RobotsInPerspective) {
   DrawList bodies;
   const RobotModel hrp2 = RobotModel::load(test::sourceFile("assets/hrp2/hrp2.urdf"));
   const Eigen::VectorXd half = standingConfiguration(hrp2);
-  RobotGeometry(hrp2).build(
-      forwardKinematics(hrp2, standingBase(hrp2, half, {2.6, 2.6, -0.6}), half), bodies);
+  RobotGeometry(hrp2).build(standingBase(hrp2, half, {2.6, 2.6, -0.6}), half, bodies);
   const RobotModel arm = RobotModel::load(test::sourceFile("assets/robots/test_arm.urdf"));
   Eigen::VectorXd q = standingConfiguration(arm);
   for (int i = 0; i < arm.dof(); ++i)
     q[i] = std::clamp(0.4 * (i + 1), arm.lowerLimits()[i], arm.upperLimits()[i]);
-  RobotGeometry(arm).build(forwardKinematics(arm, standingBase(arm, q, {1.6, 2.6, 0.3}), q),
-                           bodies);
+  RobotGeometry(arm).build(standingBase(arm, q, {1.6, 2.6, 0.3}), q, bodies);
   Frame f = sceneOnly(scene);
   f.robot = &bodies;
   f.layers.set(Layer::Boxes, false);
