@@ -165,10 +165,15 @@ void GuiApp::menuBar() {
     if (ImGui::MenuItem("Frame the scene")) state_.framed = false;
     ImGui::EndMenu();
   }
+  // The file name, not the whole path: the bar stays short and a snapshot does not depend on
+  // where the checkout lives. Hovering shows the whole path.
   const std::string title =
-      (state_.path.empty() ? state_.scene.name : state_.path.string()) + (state_.dirty ? " *" : "");
+      (state_.path.empty() ? state_.scene.name : state_.path.filename().string()) +
+      (state_.dirty ? " *" : "");
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
   ImGui::TextUnformatted(title.c_str());
+  if (!state_.path.empty() && ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", state_.path.c_str());
   ImGui::EndMainMenuBar();
 }
 
