@@ -15,6 +15,7 @@ add_library(pivot_planner
   collision/MeshLoader.cpp
   collision/RectDistance.cpp
   collision/CollisionWorld.cpp
+  collision/Solid.cpp
   collision/MotionValidator.cpp
   collision/SceneCheck.cpp
   plan/PlanJson.cpp
@@ -39,6 +40,7 @@ add_library(pivot_planner
   robot/RobotModel.cpp
   robot/Kinematics.cpp
   robot/Hrp2.cpp
+  robot/RobotBody.cpp
 )
 target_include_directories(pivot_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pivot_planner

@@ -23,6 +23,7 @@ add_executable(pivot_unit_tests
   unit/PivotingSequenceTest.cpp
   unit/ZmpPreviewControlTest.cpp
   unit/RobotModelTest.cpp
+  unit/RobotBodyTest.cpp
   unit/FootstepPlannerTest.cpp
   unit/WholeBodyIkTest.cpp
   unit/MotionTest.cpp

@@ -64,6 +64,14 @@ int runMotion(const MotionArgs& args) {
                 s.min_zmp_margin_m * 100.0, seconds, seconds > 0.0 ? s.duration_s / seconds : 0.0,
                 args.out.c_str());
   std::cout << buf << "\n";
+  // Measured, not yet refused: say so where it shows.
+  for (const auto& [what, contacts] :
+       {std::pair<const char*, const LinkContacts*>{"obstacles", &result.checks.obstacle_contacts},
+        {"the box", &result.checks.box_contacts},
+        {"each other", &result.checks.self_contacts}})
+    if (contacts->frames > 0)
+      std::cerr << "warning: links touch " << what << " in " << contacts->frames
+                << " frames, first at " << contacts->first << "\n";
   return kOk;
 }
 

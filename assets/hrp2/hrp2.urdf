@@ -98,13 +98,13 @@
       <inertia ixx="0.025" ixy="0" ixz="0" iyy="0.025525" iyz="0" izz="0.005525"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
-      <geometry><box size="0.11 0.1 0.22"/></geometry>
+      <origin xyz="0 0 -0.16" rpy="0 0 0"/>
+      <geometry><box size="0.11 0.1 0.2"/></geometry>
       <material name="hrp2_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
-      <geometry><box size="0.11 0.1 0.22"/></geometry>
+      <origin xyz="0 0 -0.16" rpy="0 0 0"/>
+      <geometry><box size="0.11 0.1 0.2"/></geometry>
     </collision>
   </link>
   <joint name="RLEG_JOINT3" type="revolute">
@@ -265,13 +265,13 @@
       <inertia ixx="0.025" ixy="0" ixz="0" iyy="0.025525" iyz="0" izz="0.005525"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
-      <geometry><box size="0.11 0.1 0.22"/></geometry>
+      <origin xyz="0 0 -0.16" rpy="0 0 0"/>
+      <geometry><box size="0.11 0.1 0.2"/></geometry>
       <material name="hrp2_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
-      <geometry><box size="0.11 0.1 0.22"/></geometry>
+      <origin xyz="0 0 -0.16" rpy="0 0 0"/>
+      <geometry><box size="0.11 0.1 0.2"/></geometry>
     </collision>
   </link>
   <joint name="LLEG_JOINT3" type="revolute">
@@ -400,7 +400,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.01 0 0.22" rpy="0 0 0"/>
-      <geometry><box size="0.26 0.36 0.4"/></geometry>
+      <geometry><box size="0.26 0.32 0.4"/></geometry>
       <material name="hrp2_blue"/>
     </visual>
     <visual>
@@ -410,7 +410,7 @@
     </visual>
     <collision>
       <origin xyz="-0.01 0 0.22" rpy="0 0 0"/>
-      <geometry><box size="0.26 0.36 0.4"/></geometry>
+      <geometry><box size="0.26 0.32 0.4"/></geometry>
     </collision>
   </link>
   <!-- neck yaw, pitch -->
@@ -600,6 +600,8 @@
     <axis xyz="0 1 0"/>
     <limit lower="-1.570796" upper="1.570796" velocity="3" effort="20"/>
   </joint>
+  <!-- the palm stands 7 cm from the wrist axis, outside the forearm, so that it lies flat on a
+       face; its pad adds no mass -->
   <link name="RARM_LINK5">
     <!-- inertia of a solid 0.08 x 0.03 x 0.12 m box -->
     <inertial>
@@ -608,13 +610,13 @@
       <inertia ixx="0.00051" ixy="0" ixz="0" iyy="0.000693333" iyz="0" izz="0.000243333"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.08" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.03 0.12"/></geometry>
+      <origin xyz="0 0.0275 -0.08" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.085 0.12"/></geometry>
       <material name="hrp2_silver"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.08" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.03 0.12"/></geometry>
+      <origin xyz="0 0.0275 -0.08" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.085 0.12"/></geometry>
     </collision>
   </link>
   <joint name="RARM_JOINT6" type="revolute">
@@ -645,7 +647,7 @@
   <joint name="right_hand_joint" type="fixed">
     <parent link="RARM_LINK5"/>
     <child link="right_hand"/>
-    <origin xyz="0 0.015 -0.09" rpy="0 0 0"/>
+    <origin xyz="0 0.07 -0.09" rpy="0 0 0"/>
   </joint>
   <link name="right_hand">
   </link>
@@ -782,6 +784,8 @@
     <axis xyz="0 1 0"/>
     <limit lower="-1.570796" upper="1.570796" velocity="3" effort="20"/>
   </joint>
+  <!-- the palm stands 7 cm from the wrist axis, outside the forearm, so that it lies flat on a
+       face; its pad adds no mass -->
   <link name="LARM_LINK5">
     <!-- inertia of a solid 0.08 x 0.03 x 0.12 m box -->
     <inertial>
@@ -790,13 +794,13 @@
       <inertia ixx="0.00051" ixy="0" ixz="0" iyy="0.000693333" iyz="0" izz="0.000243333"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.08" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.03 0.12"/></geometry>
+      <origin xyz="0 -0.0275 -0.08" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.085 0.12"/></geometry>
       <material name="hrp2_silver"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.08" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.03 0.12"/></geometry>
+      <origin xyz="0 -0.0275 -0.08" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.085 0.12"/></geometry>
     </collision>
   </link>
   <joint name="LARM_JOINT6" type="revolute">
@@ -827,7 +831,7 @@
   <joint name="left_hand_joint" type="fixed">
     <parent link="LARM_LINK5"/>
     <child link="left_hand"/>
-    <origin xyz="0 -0.015 -0.09" rpy="0 0 0"/>
+    <origin xyz="0 -0.07 -0.09" rpy="0 0 0"/>
   </joint>
   <link name="left_hand">
   </link>

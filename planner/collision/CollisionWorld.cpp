@@ -7,6 +7,7 @@
 
 #include "collision/MeshLoader.h"
 #include "collision/RectDistance.h"
+#include "collision/SolidShape.h"
 #include "scene/JsonReader.h"
 
 namespace pivot {
@@ -214,6 +215,18 @@ std::vector<std::string> CollisionWorld::obstaclesHit(const Assembly& a, const P
     }
   }
   return names;
+}
+
+std::string CollisionWorld::obstacleTouching(const Solid& solid) const {
+  ++counters_.collision;
+  fcl::CollisionObjectd o(solidGeometry(solid), solid.pose);
+  o.computeAABB();
+  for (const StaticObject& s : impl_->obstacles) {
+    if (!o.getAABB().overlap(s.object->getAABB())) continue;
+    CollideData data;
+    if (collideCallback(&o, s.object.get(), &data)) return s.name;
+  }
+  return {};
 }
 
 std::string CollisionWorld::nearestObstacle(const Assembly& a, const Pose2& frame,

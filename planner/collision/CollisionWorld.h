@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "collision/Assembly.h"
+#include "collision/Solid.h"
 #include "scene/Scene.h"
 
 namespace pivot {
@@ -37,6 +38,10 @@ class CollisionWorld {
   double distance(const Assembly& a, const Pose2& frame, const PrismPart* also = nullptr) const;
   /// Names of the obstacles `a` at `frame` touches, in scene order ("bounds" last).
   std::vector<std::string> obstaclesHit(const Assembly& a, const Pose2& frame) const;
+
+  /// Name of an obstacle (scene order, "bounds" last) that the solid touches in 3D; empty when
+  /// it touches none. For bodies that leave the floor, such as a robot's links.
+  std::string obstacleTouching(const Solid& solid) const;
 
   /// Name of the obstacle nearest to `a` at `frame` ("the box" for `also`), for messages.
   std::string nearestObstacle(const Assembly& a, const Pose2& frame,

@@ -60,6 +60,11 @@ struct MotionSummary {
   double min_zmp_margin_m = 0.0;
   /// Frames times joints outside their limits.
   int joint_limit_violations = 0;
+  /// Frames in which a link's collision shape touches an obstacle, the box (beyond the hands)
+  /// or another link (MotionCheck's LinkContacts).
+  int link_obstacle_contact_frames = 0;
+  int link_box_contact_frames = 0;
+  int self_contact_frames = 0;
   double generation_time_s = 0.0;
 };
 

@@ -8,7 +8,9 @@
 
 #include "collision/CollisionWorld.h"
 #include "motion/ZmpPreviewControl.h"
+#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
+#include "robot/RobotBody.h"
 
 namespace pivot {
 
@@ -112,6 +114,22 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
   feetShape.sole_width = s.sole_width;
 
   std::vector<Eigen::Isometry3d> poses;
+  // The links' shapes in 3D; pairs that touch in half-sitting are not self-contact, and the
+  // hands (the links from the wrist on, whose frames hold the box) may touch the box.
+  Eigen::Isometry3d standing = Eigen::Isometry3d::Identity();
+  standing.translation().z() = kHrp2HalfSittingWaistHeight;
+  forwardKinematics(model, standing, halfSittingPose(model), poses);
+  const RobotBody body(model, poses);
+  std::vector<bool> holding(model.links().size(), false);
+  for (const int hand : hands) {
+    const RobotJoint& j = model.joints()[static_cast<std::size_t>(
+        model.links()[static_cast<std::size_t>(hand)].parentJoint)];
+    const std::vector<bool> wrist = body.subtree(j.parentLink);
+    for (std::size_t l = 0; l < holding.size(); ++l) holding[l] = holding[l] || wrist[l];
+  }
+  Solid boxSolid;
+  boxSolid.size = {scene.object_sx, scene.object_sy, scene.object_sz};
+
   std::vector<Eigen::Vector3d> coms(n);
   std::vector<Stance> stances(n);
   std::array<Eigen::Isometry3d, 2> anchor;
@@ -194,6 +212,18 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
       }
     }
     wasGrasp = f.grasp;
+
+    // Every link against the obstacles, the box and the other links, in 3D.
+    boxSolid.pose = f.object;
+    const auto count = [&](const std::optional<BodyContact>& c, LinkContacts& contacts) {
+      if (!c) return;
+      const std::string what = c->link + " touches " + c->other;
+      if (contacts.frames++ == 0) contacts.first = "t = " + fmt(f.t, 2) + " s: " + what;
+      if (s.link_contacts_fail) fail(i, what);
+    };
+    count(body.obstacleContact(world, poses), report.obstacle_contacts);
+    count(body.solidContact(boxSolid, "the box", poses, holding), report.box_contacts);
+    count(body.selfContact(poses), report.self_contacts);
 
     // The box and the soles against the obstacles (the soles also against the box).
     const Pose2 box = flatBoxPose(f.object, scene.object_sx, scene.object_sy, scene.object_sz);

@@ -29,6 +29,18 @@ struct MotionCheckSettings {
   double sole_width = 0.138;
   /// Height of the prism that stands for a foot in the collision checks, m.
   double foot_height = 0.12;
+  /// Whether a link's collision shape touching an obstacle, the box (beyond the hands) or
+  /// another link fails the motion. Off by default: the contacts are measured and reported,
+  /// but the generator does not yet keep the arms and legs off the box and the walls
+  /// (docs/planner.md, "Whole-body motion").
+  bool link_contacts_fail = false;
+};
+
+/// How often the robot's links touch something in 3D over a motion, and the first time.
+struct LinkContacts {
+  int frames = 0;
+  /// "t = 12.34 s: RARM_LINK3 touches a_1s"; empty when frames is 0.
+  std::string first;
 };
 
 /// The checks' figures over a whole motion and the first violation, if any.
@@ -45,6 +57,11 @@ struct MotionCheckReport {
   int grasp_periods = 0;
   int box_checks = 0;   ///< box poses checked against the obstacles
   int foot_checks = 0;  ///< sole poses checked against the obstacles and the box
+  /// A link touching an obstacle, the box (the links from the wrists on may) or another link
+  /// (links at most two joints apart, or touching in half-sitting, may).
+  LinkContacts obstacle_contacts;
+  LinkContacts box_contacts;
+  LinkContacts self_contacts;
 };
 
 /// Checks a motion on its own (nothing from the generator but the file's content): from each
@@ -55,7 +72,9 @@ struct MotionCheckReport {
 /// inside the support polygon of the feet in contact with zmp_margin_m to spare; that the box,
 /// set flat about its supporting edge, and the soles are clear of the obstacles (the soles also
 /// of the box). The box is checked at every frame where it moved more than a millimetre, the
-/// soles where they moved.
+/// soles where they moved. At every frame it also measures, in 3D, the links' collision shapes
+/// touching the obstacles, the box and each other (RobotBody); those fail the motion only with
+/// link_contacts_fail. `model` must be HRP-2-like (halfSittingPose).
 MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
                               const RobotModel& model, const Motion& motion,
                               const MotionCheckSettings& settings = {});

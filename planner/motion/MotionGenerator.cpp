@@ -545,6 +545,9 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   summary.max_hand_error_m = result.checks.max_hand_error_m;
   summary.min_zmp_margin_m = result.checks.min_zmp_margin_m;
   summary.joint_limit_violations = result.checks.joint_limit_violations;
+  summary.link_obstacle_contact_frames = result.checks.obstacle_contacts.frames;
+  summary.link_box_contact_frames = result.checks.box_contacts.frames;
+  summary.self_contact_frames = result.checks.self_contacts.frames;
   summary.generation_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
   if (!result.checks.ok) {

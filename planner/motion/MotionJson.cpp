@@ -199,6 +199,9 @@ std::string motionToText(const Motion& m) {
   out += ", \"min_zmp_margin_m\": ";
   appendNumber(out, s.min_zmp_margin_m);
   out += ", \"joint_limit_violations\": " + std::to_string(s.joint_limit_violations);
+  out += ", \"link_obstacle_contact_frames\": " + std::to_string(s.link_obstacle_contact_frames);
+  out += ", \"link_box_contact_frames\": " + std::to_string(s.link_box_contact_frames);
+  out += ", \"self_contact_frames\": " + std::to_string(s.self_contact_frames);
   out += ", \"generation_time_s\": ";
   appendNumber(out, s.generation_time_s, 3);
   out += "}\n}\n";
@@ -286,6 +289,12 @@ Motion parseMotion(const Json& doc, const std::string& file) {
   m.summary.min_zmp_margin_m = s.at("min_zmp_margin_m").number();
   m.summary.joint_limit_violations = readCount(s.at("joint_limit_violations"));
   m.summary.generation_time_s = s.at("generation_time_s").nonNegative();
+  for (const auto& [key, field] :
+       {std::pair<const char*, int*>{"link_obstacle_contact_frames",
+                                     &m.summary.link_obstacle_contact_frames},
+        {"link_box_contact_frames", &m.summary.link_box_contact_frames},
+        {"self_contact_frames", &m.summary.self_contact_frames}})
+    if (auto v = s.find(key)) *field = readCount(*v);
   return m;
 }
 

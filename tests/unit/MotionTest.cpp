@@ -333,6 +333,9 @@ TEST(Motion, FileKeepsTheMotionAndItsChecks) {
   const MotionCheckReport checks = checkMotion(c.scene, world, hrp2(), back);
   EXPECT_TRUE(checks.ok) << checks.message;
   EXPECT_NEAR(checks.max_hand_error_m, r.checks.max_hand_error_m, 1e-5);
+  EXPECT_EQ(back.summary.link_box_contact_frames, r.checks.box_contacts.frames);
+  EXPECT_EQ(checks.box_contacts.frames, r.checks.box_contacts.frames);
+  EXPECT_EQ(checks.self_contacts.frames, r.checks.self_contacts.frames);
 }
 
 TEST(Motion, LoaderRefusesUnknownFormatsAndNamesWhereAFileIsWrong) {
@@ -429,6 +432,36 @@ TEST(Motion, CheckerCatchesHandsOffTheBoxSlippingFeetAndJointsPastTheirLimits) {
     EXPECT_FALSE(report.ok);
     EXPECT_LT(report.min_zmp_margin_m, 0.0);
   }
+}
+
+TEST(Motion, CheckerCountsLinksTouchingAnObstacleAndCanRefuseThem) {
+  Corridor c;
+  const MotionResult r = generateMotion(c.scene, c.plan, hrp2(), CollisionWorld(c.scene));
+  ASSERT_TRUE(r.ok) << r.message;
+  const RobotModel& model = hrp2();
+  const MotionCheckReport before = checkMotion(c.scene, CollisionWorld(c.scene), model, r.motion);
+  ASSERT_TRUE(before.ok) << before.message;
+  // A thin post where the left shoulder is, half-way through the motion: above the feet and
+  // beside the box, so only the arm touches it.
+  const MotionFrame& f = r.motion.frames[r.motion.frames.size() / 2];
+  const Eigen::Vector3d shoulder =
+      forwardKinematics(model, f.base, f.q)[static_cast<std::size_t>(model.linkIndex("LARM_LINK1"))]
+          .translation();
+  Obstacle post;
+  post.name = "post";
+  post.shape = BoxObstacle{shoulder.x(), shoulder.y(), 0.02, 0.02, 0.0, 2.0};
+  c.scene.obstacles.push_back(post);
+  const CollisionWorld world(c.scene);
+  const MotionCheckReport counted = checkMotion(c.scene, world, model, r.motion);
+  EXPECT_TRUE(counted.ok) << counted.message;
+  EXPECT_GT(counted.obstacle_contacts.frames, before.obstacle_contacts.frames);
+  EXPECT_NE(counted.obstacle_contacts.first.find("touches post"), std::string::npos)
+      << counted.obstacle_contacts.first;
+  MotionCheckSettings strict;
+  strict.link_contacts_fail = true;
+  const MotionCheckReport refused = checkMotion(c.scene, world, model, r.motion, strict);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(refused.message.find("touches"), std::string::npos) << refused.message;
 }
 
 TEST(Motion, PlanWhoseBoxWouldCollideFailsNamingTheSegment) {
