@@ -122,9 +122,10 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
   const RobotBody body(model, poses);
   std::vector<bool> holding(model.links().size(), false);
   for (const int hand : hands) {
-    const RobotJoint& j = model.joints()[static_cast<std::size_t>(
-        model.links()[static_cast<std::size_t>(hand)].parentJoint)];
-    const std::vector<bool> wrist = body.subtree(j.parentLink);
+    const int joint = model.links()[static_cast<std::size_t>(hand)].parentJoint;
+    if (joint < 0) continue;  // a hand frame at the root holds nothing apart
+    const std::vector<bool> wrist =
+        body.subtree(model.joints()[static_cast<std::size_t>(joint)].parentLink);
     for (std::size_t l = 0; l < holding.size(); ++l) holding[l] = holding[l] || wrist[l];
   }
   Solid boxSolid;
