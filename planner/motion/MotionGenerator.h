@@ -38,9 +38,10 @@ struct MotionSettings {
   double tilt_time_s = 0.8;
   /// Time for the hands to reach the box from their rest place, or to leave it, s.
   double hands_time_s = 1.2;
-  /// While holding, the feet stand this far ahead of the plan's robot pose, m: inside the
-  /// holding volume the plan certified (its grasp gap), and within the arms' reach of the box.
-  double hold_offset = 0.10;
+  /// While holding, the feet stand this far ahead of the plan's robot pose, m. At 0 the robot
+  /// stands where the plan certified it, and its knees stay out of the box when a pivot brings
+  /// the box's near corner towards it; the chest leans to reach.
+  double hold_offset = 0.0;
   /// During a transfer the robot steps once its stance is this far from where it should be.
   double step_trigger_m = 0.08;
   double step_trigger_rad = 0.1;

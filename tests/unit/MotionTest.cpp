@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -441,12 +442,39 @@ TEST(Motion, CheckerCountsLinksTouchingAnObstacleAndCanRefuseThem) {
   const RobotModel& model = hrp2();
   const MotionCheckReport before = checkMotion(c.scene, CollisionWorld(c.scene), model, r.motion);
   ASSERT_TRUE(before.ok) << before.message;
-  // A thin post where the left shoulder is, half-way through the motion: above the feet and
-  // beside the box, so only the arm touches it.
-  const MotionFrame& f = r.motion.frames[r.motion.frames.size() / 2];
-  const Eigen::Vector3d shoulder =
-      forwardKinematics(model, f.base, f.q)[static_cast<std::size_t>(model.linkIndex("LARM_LINK1"))]
-          .translation();
+  // A thin post where the left shoulder is at some frame: the frame whose shoulder is farthest
+  // from every sole (half diagonal 0.14 m) and every box centre (0.35 m) of the motion, so only
+  // the arm touches it.
+  std::vector<Eigen::Vector2d> soles, boxes;
+  for (std::size_t i = 0; i < r.motion.frames.size(); i += 5) {
+    const MotionFrame& f = r.motion.frames[i];
+    const auto poses = forwardKinematics(model, f.base, f.q);
+    for (const char* sole : {"left_sole", "right_sole"})
+      soles.push_back(
+          poses[static_cast<std::size_t>(model.linkIndex(sole))].translation().head<2>());
+    boxes.push_back(f.object.translation().head<2>());
+  }
+  const auto nearest = [](const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& at) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& p : points) d = std::min(d, (at - p).norm());
+    return d;
+  };
+  Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();
+  double clearest = -1.0;
+  for (std::size_t i = 0; i < r.motion.frames.size(); i += 50) {
+    const MotionFrame& f = r.motion.frames[i];
+    const Eigen::Vector3d at =
+        forwardKinematics(model, f.base,
+                          f.q)[static_cast<std::size_t>(model.linkIndex("LARM_LINK1"))]
+            .translation();
+    const double clear =
+        std::min(nearest(soles, at.head<2>()) - 0.16, nearest(boxes, at.head<2>()) - 0.37);
+    if (clear > clearest) {
+      clearest = clear;
+      shoulder = at;
+    }
+  }
+  ASSERT_GT(clearest, 0.0);
   Obstacle post;
   post.name = "post";
   post.shape = BoxObstacle{shoulder.x(), shoulder.y(), 0.02, 0.02, 0.0, 2.0};
