@@ -409,8 +409,12 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   Eigen::Isometry3d base = solePose(stanceCenter(timeline.start));
   base.translation().z() = kHrp2HalfSittingWaistHeight;
   Eigen::VectorXd q = halfSitting;
-  std::array<Eigen::Vector3d, 2> restInStance{};  // free hands, in the stance frame
-  std::array<Eigen::Vector3d, 2> handStart{};     // where a reach or a leave began
+  // Free hands hang below the shoulders, in the waist's frame: inside the walking footprint
+  // (half-sitting's shoulder roll would hold the wrists out over its edge).
+  std::array<Eigen::Vector3d, 2> restInWaist{};
+  const std::array<int, 2> shoulders = {model.linkIndex("LARM_LINK0"),
+                                        model.linkIndex("RARM_LINK0")};
+  std::array<Eigen::Vector3d, 2> handStart{};  // where a reach or a leave began
   std::size_t cursor = 0;
   std::size_t startedInterval = static_cast<std::size_t>(-1);
   WholeBodyTargets targets;
@@ -457,7 +461,6 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       const double u = b.moving ? smoothStep(tau / (in.t1 - in.t0)) : b.u;
       object = boxPoseAt(timeline.sequences[static_cast<std::size_t>(b.sequence)], b.phase, u);
     }
-    const Eigen::Isometry3d stanceFrame = solePose(stanceCenter(in.stance));
     if (cursor != startedInterval) {
       startedInterval = cursor;
       for (int h = 0; h < 2; ++h)
@@ -470,12 +473,15 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       auto& normal = targets.palm_normals[static_cast<std::size_t>(h)];
       hand.reset();
       normal.reset();
-      if (in.hands == Hands::Free || in.contacts < 0) continue;
+      if (in.hands == Hands::Free || in.contacts < 0) {
+        if (i > 0) hand = base * restInWaist[static_cast<std::size_t>(h)];
+        continue;
+      }
       const HandContacts& hc = contacts[static_cast<std::size_t>(in.contacts)];
       const Eigen::Vector3d point = object * hc.points[static_cast<std::size_t>(h)];
       const Eigen::Vector3d inward = object.linear() * hc.normals[static_cast<std::size_t>(h)];
       const Eigen::Vector3d away = point - settings.hand_clearance * inward;
-      const Eigen::Vector3d rest = stanceFrame * restInStance[static_cast<std::size_t>(h)];
+      const Eigen::Vector3d rest = base * restInWaist[static_cast<std::size_t>(h)];
       const double u = std::clamp(tau / (in.t1 - in.t0), 0.0, 1.0);
       if (in.hands == Hands::Hold) {
         hand = point;
@@ -497,9 +503,20 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
         ik.solve(targets, base, q, i == 0 ? kInitialIterations : 0, i == 0 ? 0.0 : settings.dt);
     if (i == 0) {
       // The free hands' rest places, from the converged standing posture.
-      for (int h = 0; h < 2; ++h)
-        restInStance[static_cast<std::size_t>(h)] =
-            stanceFrame.inverse() * ik.linkPoses()[links[2 + h]].translation();
+      const Eigen::Isometry3d toWaist = base.inverse();
+      for (int h = 0; h < 2; ++h) {
+        const int hand = links[2 + h];
+        const int wrist = model
+                              .joints()[static_cast<std::size_t>(
+                                  model.links()[static_cast<std::size_t>(hand)].parentJoint)]
+                              .parentLink;
+        Eigen::Vector3d& rest = restInWaist[static_cast<std::size_t>(h)];
+        rest = toWaist * ik.linkPoses()[hand].translation();
+        if (shoulders[static_cast<std::size_t>(h)] >= 0)
+          rest.y() -=
+              (toWaist * ik.linkPoses()[wrist].translation()).y() -
+              (toWaist * ik.linkPoses()[shoulders[static_cast<std::size_t>(h)]].translation()).y();
+      }
     }
     // The IK's shortfalls, said as what the robot cannot do.
     const std::string where = segmentLabel(plan, in.segment) + ": t = " + fmt(t, 2) + " s: ";
