@@ -226,6 +226,8 @@ void GuiApp::takeMotionResult() {
                 state_.motion->summary.duration_s, state_.motion->summary.pivots,
                 state_.motion->summary.steps, state_.motion->summary.generation_time_s);
   state_.motionMessage = buf;
+  if (const std::string contacts = describeLinkContacts(state_.motion->summary); !contacts.empty())
+    state_.motionMessage += "\n" + contacts;
   state_.time = 0.0;
 }
 

@@ -51,6 +51,15 @@ std::optional<Face> faceOf(const Eigen::Vector3d& c, const Eigen::Vector3d& half
 
 }  // namespace
 
+std::string describeLinkContacts(const MotionSummary& s) {
+  if (s.link_obstacle_contact_frames == 0 && s.link_box_contact_frames == 0 &&
+      s.self_contact_frames == 0)
+    return {};
+  return "links touch obstacles in " + std::to_string(s.link_obstacle_contact_frames) +
+         " frames, the box in " + std::to_string(s.link_box_contact_frames) + ", each other in " +
+         std::to_string(s.self_contact_frames);
+}
+
 Pose2 flatBoxPose(const Eigen::Isometry3d& box, double sx, double sy, double sz) {
   const Eigen::Vector3d zb = box.linear().col(2);
   Eigen::Isometry3d flat = box;

@@ -79,6 +79,10 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
                               const RobotModel& model, const Motion& motion,
                               const MotionCheckSettings& settings = {});
 
+/// "links touch obstacles in 944 frames, the box in 0, each other in 3419" from a motion's
+/// summary; empty when no link touches anything.
+std::string describeLinkContacts(const MotionSummary& summary);
+
 /// The box's footprint pose: the 3D box pose rotated back about its lowest bottom edge until it
 /// stands flat, as a pose on the floor.
 Pose2 flatBoxPose(const Eigen::Isometry3d& box, double sx, double sy, double sz);
