@@ -5,9 +5,9 @@
 namespace pivot::render {
 namespace {
 
-constexpr Layer kAll[] = {Layer::Grid,   Layer::Obstacles, Layer::Boxes, Layer::Object,
-                          Layer::Grasps, Layer::Regrasp,   Layer::Walk,  Layer::Diffusion,
-                          Layer::Plan,   Layer::Robot,     Layer::Legend};
+constexpr Layer kAll[] = {Layer::Grid,   Layer::Obstacles, Layer::Boxes,  Layer::Object,
+                          Layer::Grasps, Layer::Regrasp,   Layer::Walk,   Layer::Diffusion,
+                          Layer::Plan,   Layer::Robot,     Layer::Legend, Layer::Contacts};
 
 }  // namespace
 
@@ -68,6 +68,8 @@ const char* layerName(Layer l) {
       return "robot";
     case Layer::Legend:
       return "legend";
+    case Layer::Contacts:
+      return "contacts";
   }
   return "?";
 }

@@ -21,6 +21,7 @@ enum class Layer : std::uint32_t {
   Plan = 1u << 8,       ///< trails, footprints and regrasp points
   Robot = 1u << 9,      ///< the robot model (or its footprint at the playback time)
   Legend = 1u << 10,    ///< what each colour and marker means
+  Contacts = 1u << 11,  ///< a motion's links that touch an obstacle, the box or each other, in red
 };
 
 /// A set of layers, plus which grasps' roadmaps to show (bit g for grasp g; grasps past 63
@@ -41,7 +42,7 @@ struct LayerSet {
 };
 
 /// The layer's name in `--layers`: grid, obstacles, boxes, object, grasps, regrasp, walk,
-/// diffusion, plan, robot, legend.
+/// diffusion, plan, robot, legend, contacts.
 const char* layerName(Layer l);
 
 /// Parses "object,grasps,plan" (names as layerName gives them, or "all" / "none", comma

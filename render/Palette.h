@@ -35,6 +35,7 @@ inline constexpr Rgba kRegrasp{0.86f, 0.11f, 0.17f, 1.0f};        // where a tra
 inline constexpr Rgba kRegraspRing{1.0f, 1.0f, 1.0f, 1.0f};       // sets it off from the trails
 inline constexpr Rgba kSupportEdge{0.55f, 0.10f, 0.05f, 1.0f};    // the box's supporting edge
 inline constexpr Rgba kRobot{0.80f, 0.82f, 0.86f, 1.0f};          // links without a material
+inline constexpr Rgba kContact{0.90f, 0.10f, 0.10f, 1.0f};        // links touching something
 
 // Roadmaps: the object roadmap in greys and black, each grasp in a hue of its own, the regrasp
 // roadmap in red like the regrasp points, diffusion in magenta.

@@ -1,5 +1,7 @@
 #include "RobotGeometry.h"
 
+#include "Palette.h"
+
 #include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
 
@@ -20,19 +22,23 @@ void RobotGeometry::build(const Eigen::Isometry3d& base, const Eigen::VectorXd& 
   build(forwardKinematics(*model_, base, q), out);
 }
 
-void RobotGeometry::build(const Motion& motion, const MotionFrame& frame, DrawList& out) const {
-  build(frame.base,
-        configurationByName(*model_, motion.joint_names, frame.q, standingConfiguration(*model_)),
-        out);
+void RobotGeometry::build(const Motion& motion, const MotionFrame& frame, DrawList& out,
+                          const std::vector<bool>* contacts) const {
+  const Eigen::VectorXd q =
+      configurationByName(*model_, motion.joint_names, frame.q, standingConfiguration(*model_));
+  build(forwardKinematics(*model_, frame.base, q), out, contacts);
 }
 
-void RobotGeometry::build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawList& out) const {
+void RobotGeometry::build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawList& out,
+                          const std::vector<bool>* contacts) const {
   const auto& links = model_->links();
   for (std::size_t l = 0; l < links.size() && l < linkPoses.size(); ++l) {
     for (std::size_t k = 0; k < links[l].visuals.size(); ++k) {
       const RobotVisual& v = links[l].visuals[k];
       const Eigen::Isometry3d pose = linkPoses[l] * v.origin;
-      const Rgba c{v.rgba[0], v.rgba[1], v.rgba[2], v.rgba[3]};
+      const bool touching = contacts != nullptr && l < contacts->size() && (*contacts)[l];
+      const Rgba c =
+          touching ? palette::kContact : Rgba{v.rgba[0], v.rgba[1], v.rgba[2], v.rgba[3]};
       switch (v.shape) {
         case RobotVisual::Shape::Box:
           out.box(pose, v.size, c);

@@ -19,12 +19,15 @@ class RobotGeometry {
   explicit RobotGeometry(const RobotModel& model);
 
   /// Appends every visual placed by `linkPoses` (world pose of each link, as
-  /// forwardKinematics gives them), lit, in the URDF's colours.
-  void build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawList& out) const;
+  /// forwardKinematics gives them), lit, in the URDF's colours; links marked in `contacts` (a
+  /// mask over the model's links, if given) in the contact colour.
+  void build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawList& out,
+             const std::vector<bool>* contacts = nullptr) const;
   /// The same at root pose `base` and configuration q (the model's joint order).
   void build(const Eigen::Isometry3d& base, const Eigen::VectorXd& q, DrawList& out) const;
   /// The robot as a whole-body motion's frame has it (joints named by the motion).
-  void build(const Motion& motion, const MotionFrame& frame, DrawList& out) const;
+  void build(const Motion& motion, const MotionFrame& frame, DrawList& out,
+             const std::vector<bool>* contacts = nullptr) const;
 
  private:
   const RobotModel* model_;

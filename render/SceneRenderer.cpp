@@ -155,6 +155,8 @@ std::vector<LegendEntry> SceneRenderer::legendFor(const Frame& f) {
     if (f.plan->regrasps() > 0)
       out.push_back({S::Marker, MarkerShape::Disc, palette::kRegrasp, "regrasp"});
   }
+  if (f.robot != nullptr && f.robotContacts && l.has(Layer::Robot) && l.has(Layer::Contacts))
+    out.push_back({S::Box, {}, palette::kContact, "link touching"});
   return out;
 }
 

@@ -38,6 +38,8 @@ struct Frame {
   std::optional<double> time;
   /// The robot's body at its configuration (triangles), drawn instead of its footprint.
   const DrawList* robot = nullptr;
+  /// Some of the robot's links are drawn in the contact colour (the legend says so).
+  bool robotContacts = false;
   /// The box's full pose (a whole-body motion's frame, tilted while pivoting), drawn instead of
   /// the flat box at start or at the playback time.
   std::optional<Eigen::Isometry3d> box;

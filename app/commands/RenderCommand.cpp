@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -6,6 +7,8 @@
 
 #include "Command.h"
 #include "SceneLoading.h"
+#include "motion/MotionCheck.h"
+#include "motion/MotionCheck.h"
 #include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanPlayback.h"
@@ -180,6 +183,7 @@ int runRender(const RenderArgs& args) {
   // scene's model cannot be read (a warning, as for planning).
   render::DrawList robotBody;
   std::optional<Eigen::Isometry3d> boxPose;
+  bool robotContacts = false;
   if (motion && layers.has(render::Layer::Robot)) {
     // The motion's frame at --time: the robot as the whole-body motion has it, the box tilted.
     const MotionFrame& frame = frameAt(*motion, args.time.value_or(0.0));
@@ -188,7 +192,16 @@ int runRender(const RenderArgs& args) {
       const auto urdf = resolveScenePath(scene, motion->robot);
       if (!urdf) throw InputError(args.motion + ": robot: file '" + motion->robot + "' not found");
       const RobotModel model = RobotModel::load(*urdf);
-      render::RobotGeometry(model).build(*motion, frame, robotBody);
+      std::vector<bool> contacts;
+      if (layers.has(render::Layer::Contacts)) {
+        try {
+          contacts = linksInContact(scene, loaded->world, model, *motion, frame);
+        } catch (const InputError&) {
+          // Not an HRP-2-like model: no contacts to show.
+        }
+      }
+      render::RobotGeometry(model).build(*motion, frame, robotBody, &contacts);
+      robotContacts = std::find(contacts.begin(), contacts.end(), true) != contacts.end();
     } catch (const InputError& e) {
       std::cerr << "pivot render: " << e.what() << "\n";
       return kBadInput;
@@ -211,6 +224,7 @@ int runRender(const RenderArgs& args) {
   render::Frame frame;
   frame.scene = &scene;
   frame.robot = robotBody.empty() ? nullptr : &robotBody;
+  frame.robotContacts = robotContacts;
   frame.plan = plan ? &*plan : nullptr;
   frame.roadmaps = roadmaps ? &*roadmaps : nullptr;
   frame.turningRadius = trace ? trace->header.turning_radius : scene.planner.turning_radius;
@@ -270,10 +284,11 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
   sub->add_option("--camera", args->camera, "top (orthographic, straight down) or perspective")
       ->capture_default_str();
   sub->add_option("--size", args->size, "picture size WxH in pixels")->capture_default_str();
-  sub->add_option("--layers", args->layers,
-                  "comma-separated layers: grid, obstacles, boxes, object, grasps, regrasp, "
-                  "walk, diffusion, plan, robot, legend, all, none, grasp:<index>; default: all "
-                  "but walk")
+  sub->add_option(
+         "--layers", args->layers,
+         "comma-separated layers: grid, obstacles, boxes, object, grasps, regrasp, "
+         "walk, diffusion, plan, robot, legend, contacts, all, none, grasp:<index>; default: all "
+         "but walk")
       ->capture_default_str();
   sub->add_option("--out", args->out, "PNG file to write")->required();
   sub->callback([&run, args] { run = [args] { return runRender(*args); }; });

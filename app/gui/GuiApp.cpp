@@ -446,8 +446,17 @@ render::Status GuiApp::drawViewport() {
     // In perspective the camera follows the robot.
     state_.orbit.target = {frame.base.translation().x(), frame.base.translation().y(), 0.6};
     if (robot_ && robotGeometry_ && state_.layers.has(render::Layer::Robot)) {
-      robotGeometry_->build(*m, frame, robotBody);
+      std::vector<bool> contacts;
+      if (state_.layers.has(render::Layer::Contacts) && state_.world) {
+        try {
+          contacts = linksInContact(state_.scene, *state_.world, *robot_, *m, frame);
+        } catch (const InputError&) {
+          // Not an HRP-2-like model: no contacts to show.
+        }
+      }
+      robotGeometry_->build(*m, frame, robotBody, &contacts);
       f.robot = &robotBody;
+      f.robotContacts = std::find(contacts.begin(), contacts.end(), true) != contacts.end();
     }
   } else if (state_.mode == GuiMode::Playback && showPlan) {
     f.time = state_.time;

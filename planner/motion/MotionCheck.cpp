@@ -51,6 +51,24 @@ std::optional<Face> faceOf(const Eigen::Vector3d& c, const Eigen::Vector3d& half
 
 }  // namespace
 
+std::vector<bool> linksInContact(const Scene& scene, const CollisionWorld& world,
+                                 const RobotModel& model, const Motion& motion,
+                                 const MotionFrame& frame) {
+  std::vector<bool> touching(model.links().size(), false);
+  const int hands[2] = {model.linkIndex(motion.links.left_hand),
+                        model.linkIndex(motion.links.right_hand)};
+  if (motion.joint_names != model.jointNames() || frame.q.size() != model.dof() || hands[0] < 0 ||
+      hands[1] < 0)
+    return touching;
+  const RobotBody body = hrp2Body(model);
+  Solid box;
+  box.size = {scene.object_sx, scene.object_sy, scene.object_sz};
+  box.pose = frame.object;
+  body.markContacts(world, box, wristsOn(model, body, {hands[0], hands[1]}),
+                    forwardKinematics(model, frame.base, frame.q), touching);
+  return touching;
+}
+
 std::string describeLinkContacts(const MotionSummary& s) {
   if (s.link_obstacle_contact_frames == 0 && s.link_box_contact_frames == 0 &&
       s.self_contact_frames == 0)
@@ -125,18 +143,8 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
   std::vector<Eigen::Isometry3d> poses;
   // The links' shapes in 3D; pairs that touch in half-sitting are not self-contact, and the
   // hands (the links from the wrist on, whose frames hold the box) may touch the box.
-  Eigen::Isometry3d standing = Eigen::Isometry3d::Identity();
-  standing.translation().z() = kHrp2HalfSittingWaistHeight;
-  forwardKinematics(model, standing, halfSittingPose(model), poses);
-  const RobotBody body(model, poses);
-  std::vector<bool> holding(model.links().size(), false);
-  for (const int hand : hands) {
-    const int joint = model.links()[static_cast<std::size_t>(hand)].parentJoint;
-    if (joint < 0) continue;  // a hand frame at the root holds nothing apart
-    const std::vector<bool> wrist =
-        body.subtree(model.joints()[static_cast<std::size_t>(joint)].parentLink);
-    for (std::size_t l = 0; l < holding.size(); ++l) holding[l] = holding[l] || wrist[l];
-  }
+  const RobotBody body = hrp2Body(model);
+  const std::vector<bool> holding = wristsOn(model, body, {hands[0], hands[1]});
   Solid boxSolid;
   boxSolid.size = {scene.object_sx, scene.object_sy, scene.object_sz};
 

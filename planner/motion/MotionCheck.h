@@ -79,6 +79,13 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
                               const RobotModel& model, const Motion& motion,
                               const MotionCheckSettings& settings = {});
 
+/// The links that touch something at `frame` (an obstacle, the box beyond the hands, another
+/// link; as checkMotion counts them), a mask over `model`'s links, for a viewer to show. All
+/// false when the motion's joints are not the model's.
+std::vector<bool> linksInContact(const Scene& scene, const CollisionWorld& world,
+                                 const RobotModel& model, const Motion& motion,
+                                 const MotionFrame& frame);
+
 /// "links touch obstacles in 944 frames, the box in 0, each other in 3419" from a motion's
 /// summary; empty when no link touches anything.
 std::string describeLinkContacts(const MotionSummary& summary);

@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "robot/Kinematics.h"
 #include "scene/JsonReader.h"
 
 namespace pivot {
@@ -42,6 +43,12 @@ Eigen::VectorXd halfSittingPose(const RobotModel& model) {
   set("LARM_JOINT1", 10.0);
   set("LARM_JOINT3", -30.0);
   return q;
+}
+
+RobotBody hrp2Body(const RobotModel& model) {
+  Eigen::Isometry3d standing = Eigen::Isometry3d::Identity();
+  standing.translation().z() = kHrp2HalfSittingWaistHeight;
+  return RobotBody(model, forwardKinematics(model, standing, halfSittingPose(model)));
 }
 
 }  // namespace pivot

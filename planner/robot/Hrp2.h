@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "robot/RobotBody.h"
 #include "robot/RobotModel.h"
 
 namespace pivot {
@@ -20,5 +21,9 @@ std::vector<std::string> hrp2JointNames();
 /// roll) 0, 0, -26, 50, -24, 0 deg; arms shoulder pitch 15, roll -10 (right) / +10 (left),
 /// elbow -30 deg; every other joint 0. Throws InputError when the model lacks an HRP-2 joint.
 Eigen::VectorXd halfSittingPose(const RobotModel& model);
+
+/// The robot's collision shapes, with the pairs that touch in half-sitting exempt from
+/// self-contact. Throws InputError like halfSittingPose.
+RobotBody hrp2Body(const RobotModel& model);
 
 }  // namespace pivot

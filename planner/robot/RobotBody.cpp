@@ -100,6 +100,35 @@ std::optional<BodyContact> RobotBody::selfContact(
   return std::nullopt;
 }
 
+void RobotBody::markContacts(const CollisionWorld& world, const Solid& solid,
+                             const std::vector<bool>& ignored,
+                             const std::vector<Eigen::Isometry3d>& poses,
+                             std::vector<bool>& touching) const {
+  for (const Part& p : parts_) {
+    const auto l = static_cast<std::size_t>(p.link);
+    const Solid s = placed(p, poses);
+    if (!world.obstacleTouching(s).empty() || (!ignored[l] && solidsTouch(s, solid)))
+      touching[l] = true;
+  }
+  for (const auto& [a, b] : pairs_)
+    if (solidsTouch(placed(parts_[a], poses), placed(parts_[b], poses)))
+      touching[static_cast<std::size_t>(parts_[a].link)] =
+          touching[static_cast<std::size_t>(parts_[b].link)] = true;
+}
+
+std::vector<bool> wristsOn(const RobotModel& model, const RobotBody& body,
+                           const std::vector<int>& handFrames) {
+  std::vector<bool> mask(model.links().size(), false);
+  for (const int hand : handFrames) {
+    const int joint = model.links()[static_cast<std::size_t>(hand)].parentJoint;
+    if (joint < 0) continue;  // a hand frame at the root holds nothing apart
+    const std::vector<bool> wrist =
+        body.subtree(model.joints()[static_cast<std::size_t>(joint)].parentLink);
+    for (std::size_t l = 0; l < mask.size(); ++l) mask[l] = mask[l] || wrist[l];
+  }
+  return mask;
+}
+
 std::vector<bool> RobotBody::subtree(int link) const {
   std::vector<bool> in(linkNames_.size(), false);
   if (link < 0) return in;

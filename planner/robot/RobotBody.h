@@ -40,6 +40,12 @@ class RobotBody {
   /// The first pair of links touching each other at `poses` that do not touch by design.
   std::optional<BodyContact> selfContact(const std::vector<Eigen::Isometry3d>& poses) const;
 
+  /// Marks in `touching` (a mask over the links, as large as the model's links) every link that
+  /// touches an obstacle, `solid` (links in `ignored` left out) or another link.
+  void markContacts(const CollisionWorld& world, const Solid& solid,
+                    const std::vector<bool>& ignored, const std::vector<Eigen::Isometry3d>& poses,
+                    std::vector<bool>& touching) const;
+
   /// `link` and every link below it in the tree, as a mask over the model's links.
   std::vector<bool> subtree(int link) const;
 
@@ -60,5 +66,10 @@ class RobotBody {
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;  // parts checked against each other
   int skippedMeshes_ = 0;
 };
+
+/// The links from the hands' wrists on: each hand frame's parent link and every link below it,
+/// as a mask over the model's links (they hold the box).
+std::vector<bool> wristsOn(const RobotModel& model, const RobotBody& body,
+                           const std::vector<int>& handFrames);
 
 }  // namespace pivot

@@ -13,8 +13,11 @@
 #include "render/EglContext.h"
 #include "render/Palette.h"
 #include "render/Png.h"
+#include "render/RobotGeometry.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
+#include "robot/Hrp2.h"
+#include "robot/Kinematics.h"
 #include "scene/SceneJson.h"
 
 namespace pivot::render {
@@ -185,6 +188,74 @@ TEST(SceneRenderer, MeshObstaclesAndAPlanAreDrawn) {
       const Pose2& p = seg.samples.front().robot;
       EXPECT_TRUE(near(image, cam.pixelX(p.x), cam.pixelY(p.y), palette::kRegrasp));
     }
+}
+
+// Pixels clearly red: the contact colour under any shading.
+int countRed(const Image& image) {
+  int n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const auto p = image.pixel(x, y);
+      n += p[0] > 150 && p[1] < 70 && p[2] < 70;
+    }
+  return n;
+}
+
+TEST(SceneRenderer, LinksInContactAreRedAndTheLegendSaysSo) {
+  std::string error;
+  const auto layers = parseLayers("robot,contacts,legend", error);
+  ASSERT_TRUE(layers) << error;
+  EXPECT_TRUE(layers->has(Layer::Contacts));
+  EXPECT_STREQ(layerName(Layer::Contacts), "contacts");
+  EXPECT_TRUE(LayerSet::defaults().has(Layer::Contacts));
+
+  Scene scene;
+  scene.bounds = {0.0, 0.0, 2.0, 2.0};
+  const RobotModel model = RobotModel::load(test::sourceFile("assets/hrp2/hrp2.urdf"));
+  const RobotGeometry geometry(model);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() << 1.0, 1.0, kHrp2HalfSittingWaistHeight;
+  const auto poses = forwardKinematics(model, base, halfSittingPose(model));
+  std::vector<bool> contacts(model.links().size(), false);
+  contacts[static_cast<std::size_t>(model.linkIndex("CHEST_LINK1"))] = true;
+
+  std::unique_ptr<EglContext> context;
+  ASSERT_TRUE(EglContext::create({320, 240}, context).ok());
+  std::unique_ptr<SceneRenderer> renderer;
+  ASSERT_TRUE(SceneRenderer::create(renderer).ok());
+  const CameraView view = TopCamera::frame(scene.bounds, context->size()).view();
+  auto draw = [&](const std::vector<bool>* mask, Image& image) {
+    DrawList body;
+    geometry.build(poses, body, mask);
+    Frame f;
+    f.scene = &scene;
+    f.robot = &body;
+    f.robotContacts = mask != nullptr;
+    f.layers.set(Layer::Legend, false);
+    ASSERT_TRUE(renderer->draw(*context, view, f).ok());
+    ASSERT_TRUE(context->readPixels(image).ok());
+  };
+  Image plain, marked;
+  draw(nullptr, plain);
+  draw(&contacts, marked);
+  EXPECT_EQ(countRed(plain), 0);
+  EXPECT_GT(countRed(marked), 200);  // the chest seen from above
+
+  Frame f;
+  f.scene = &scene;
+  DrawList body;
+  f.robot = &body;
+  f.robotContacts = true;
+  bool said = false;
+  for (const LegendEntry& e : SceneRenderer::legendFor(f))
+    said = said || e.label == "link touching";
+  EXPECT_TRUE(said);
+  f.layers.set(Layer::Contacts, false);
+  said = false;
+  for (const LegendEntry& e : SceneRenderer::legendFor(f))
+    said = said || e.label == "link touching";
+  EXPECT_FALSE(said);
+  renderer.reset();
 }
 
 TEST(PngWriter, WritesRgbaTopRowFirstAndAtomically) {

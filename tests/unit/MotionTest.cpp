@@ -460,6 +460,7 @@ TEST(Motion, CheckerCountsLinksTouchingAnObstacleAndCanRefuseThem) {
     return d;
   };
   Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();
+  std::size_t postFrame = 0;
   double clearest = -1.0;
   for (std::size_t i = 0; i < r.motion.frames.size(); i += 50) {
     const MotionFrame& f = r.motion.frames[i];
@@ -472,6 +473,7 @@ TEST(Motion, CheckerCountsLinksTouchingAnObstacleAndCanRefuseThem) {
     if (clear > clearest) {
       clearest = clear;
       shoulder = at;
+      postFrame = i;
     }
   }
   ASSERT_GT(clearest, 0.0);
@@ -485,6 +487,13 @@ TEST(Motion, CheckerCountsLinksTouchingAnObstacleAndCanRefuseThem) {
   EXPECT_GT(counted.obstacle_contacts.frames, before.obstacle_contacts.frames);
   EXPECT_NE(counted.obstacle_contacts.first.find("touches post"), std::string::npos)
       << counted.obstacle_contacts.first;
+  // A viewer marks the shoulder at that frame, and nothing there without the post.
+  const auto arm = static_cast<std::size_t>(model.linkIndex("LARM_LINK1"));
+  const MotionFrame& at = r.motion.frames[postFrame];
+  EXPECT_TRUE(linksInContact(c.scene, world, model, r.motion, at)[arm]);
+  Scene without = c.scene;
+  without.obstacles.pop_back();
+  EXPECT_FALSE(linksInContact(without, CollisionWorld(without), model, r.motion, at)[arm]);
   MotionCheckSettings strict;
   strict.link_contacts_fail = true;
   const MotionCheckReport refused = checkMotion(c.scene, world, model, r.motion, strict);
