@@ -93,6 +93,17 @@ SpeedBound PlanarPath::speedBound() const {
   return b;
 }
 
+PlanarPath PlanarPath::reversed() const {
+  PlanarPath back(end(), radius_);
+  for (auto it = pieces_.rbegin(); it != pieces_.rend(); ++it) {
+    PathPiece p = *it;
+    p.forward = !p.forward;
+    p.delta = {-p.delta.x, -p.delta.y, -p.delta.yaw};
+    back.append(p);
+  }
+  return back;
+}
+
 PlanarPath PlanarPath::prefix(double s) const {
   PlanarPath out(start_, radius_);
   for (std::size_t i = 0; i < pieces_.size() && pieceOffsets_[i] < s; ++i) {

@@ -59,6 +59,9 @@ class PlanarPath {
   SpeedBound speedBound() const;
   /// The first `s` of the path (clamped), as a path of its own.
   PlanarPath prefix(double s) const;
+  /// The same motion driven backwards, from the end to the start: pieces in reverse order, each
+  /// with the same turn and the other driving direction.
+  PlanarPath reversed() const;
   /// Steering word such as "L+S+R-"; a linear piece is written "I".
   std::string word() const;
 

@@ -45,6 +45,16 @@ int MultiplexedRoadmaps::globalId(const GraspNode& n) const {
 
 PlanarPath MultiplexedRoadmaps::transferPath(int g, int a, int b) const {
   const Roadmap& r = grasp_[static_cast<std::size_t>(g)];
+  // An edge made from b to a is the curve steered from b, walked backwards: the shortest path
+  // from a to b may be another curve of the same length (ties in Reeds-Shepp), not the one
+  // that was checked.
+  for (const int e : r.incident(a)) {
+    const RoadmapEdge& edge = r.edge(e);
+    if (edge.a == b && edge.b == a)
+      return steering_->path(edgePoseForGrasp(*scene_, r.node(b).q, g),
+                             edgePoseForGrasp(*scene_, r.node(a).q, g))
+          .reversed();
+  }
   return steering_->path(edgePoseForGrasp(*scene_, r.node(a).q, g),
                          edgePoseForGrasp(*scene_, r.node(b).q, g));
 }

@@ -59,7 +59,8 @@ class MultiplexedRoadmaps {
   /// FindPath: the cheapest path from the start set to the goal set, if any.
   std::optional<MultiplexedPath> findPath() const;
 
-  /// The grasp's supporting edge moving from a's box pose to b's: the transfer path.
+  /// The grasp's supporting edge moving from a's box pose to b's: the transfer path, along the
+  /// curve that was checked when the edge between them went in (in either direction).
   PlanarPath transferPath(int grasp, int a, int b) const;
   /// The robot's walk of a regrasp link between two nodes at one box pose.
   const PlanarPath* walkBetween(const GraspNode& a, const GraspNode& b) const;

@@ -79,18 +79,10 @@ std::vector<PlanSegment> extractSegments(const Scene& scene, const MultiplexedRo
       const PlanarPath* walk = roadmaps.walkBetween(a, b);
       // Links are stored in the direction they were made; walk a reversed one backwards.
       PlanarPath forward;
-      if (walk && planarDistance(walk->start(), robotPoseForGrasp(scene, box, a.grasp)) < 1e-9) {
+      if (walk && planarDistance(walk->start(), robotPoseForGrasp(scene, box, a.grasp)) < 1e-9)
         forward = *walk;
-      } else if (walk) {
-        forward = PlanarPath(walk->end(), walk->radius());
-        const auto pieces = walk->pieces();
-        for (auto it = pieces.rbegin(); it != pieces.rend(); ++it) {
-          PathPiece p = *it;
-          p.forward = !p.forward;
-          p.delta = {-p.delta.x, -p.delta.y, -p.delta.yaw};
-          forward.append(p);
-        }
-      }
+      else if (walk)
+        forward = walk->reversed();
       segments.push_back(sampleTransit(box, a.grasp, b.grasp, forward));
     }
     i = j + 1;

@@ -2,13 +2,20 @@
 // scene needs them, runs are reproducible, and the trace rebuilds the planner's roadmaps.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "TestFiles.h"
 #include "collision/MotionValidator.h"
 #include "optimize/PlanningRun.h"
-#include "regrasp/VisibilityPrm.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
+#include "regrasp/MultiplexedRoadmaps.h"
+#include "regrasp/VisibilityPrm.h"
+#include "regrasp/WalkRoadmap.h"
 #include "scene/SceneJson.h"
+#include "steering/ReedsShepp.h"
+#include "steering/WalkingSteering.h"
 #include "trace/TraceJson.h"
 #include "trace/TraceReplay.h"
 
@@ -46,7 +53,9 @@ struct SceneCase {
   int max_regrasps;
 };
 
-void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.scene; }
+void PrintTo(const SceneCase& c, std::ostream* os) {
+  *os << c.scene;
+}
 
 class ReferenceScenes : public ::testing::TestWithParam<std::tuple<SceneCase, int>> {};
 
@@ -148,6 +157,79 @@ TEST(RegraspPlanner, OptimizationOnlyShortensAndStaysValid) {
   EXPECT_LE(after, before);
   EXPECT_GT(out.plan.stats["shortcuts"].get<int>(), 0);
   EXPECT_TRUE(out.report.valid());
+}
+
+}  // namespace
+}  // namespace pivot
+
+namespace pivot {
+namespace {
+
+bool sameCurve(const PlanarPath& a, const PlanarPath& b) {
+  if (std::abs(a.length() - b.length()) > 1e-9) return false;
+  for (int k = 0; k <= 40; ++k) {
+    const double s = a.length() * k / 40.0;
+    const Pose2 p = a.at(s), q = b.at(s);
+    if (std::hypot(p.x - q.x, p.y - q.y) > 1e-9 || angleDistance(p, q) > 1e-9) return false;
+  }
+  return true;
+}
+
+TEST(PlanarPath, ReversedIsTheSameMotionBackwards) {
+  const ReedsSheppSteering rs(0.5);
+  const PlanarPath p = rs.path({0.0, 0.0, 0.0}, {1.0, 2.0, 2.0});
+  const PlanarPath back = p.reversed();
+  EXPECT_NEAR(back.length(), p.length(), 1e-12);
+  for (int k = 0; k <= 20; ++k) {
+    const double s = p.length() * k / 20.0;
+    const Pose2 a = p.at(s), b = back.at(p.length() - s);
+    EXPECT_NEAR(a.x, b.x, 1e-9);
+    EXPECT_NEAR(a.y, b.y, 1e-9);
+    EXPECT_NEAR(angleDistance(a, b), 0.0, 1e-9);
+  }
+  EXPECT_TRUE(sameCurve(back.reversed(), p));
+}
+
+// Reeds-Shepp ties: the shortest path from b to a is not always the path from a to b walked
+// backwards. A transfer walked against the direction its edge was made must follow the curve
+// that was checked, not another one of the same length.
+TEST(MultiplexedRoadmaps, TransferAgainstAnEdgeFollowsTheCheckedCurve) {
+  const Scene scene = loadScene(test::sourceFile("scenes/open_room.json"));
+  const ReedsSheppSteering rs(scene.planner.turning_radius);
+  const CollisionWorld world(scene);
+  const MotionValidator validator(world);
+  const WalkingSteering walking(
+      WalkingSettings{scene.planner.walk_turning_radius, scene.planner.walk_linear_max, 0.3});
+  const WalkRoadmap walks(scene, world, validator, walking);
+  const RegraspSettings settings;
+  const int g = 0;
+  const Pose2 edgeInObject = compose(scene.grasps[0], edgeInRobotFrame(scene.robot));
+  // Box poses in the room whose edge frames' shortest paths are not reverses of each other,
+  // and which the grasp's roadmap joins.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(1.0, 7.0), y(1.0, 4.0), d(-0.5, 0.5), yaw(-3.1, 3.1);
+  for (int i = 0; i < 200000; ++i) {
+    const Pose2 qa = compose({x(rng), y(rng), yaw(rng)}, inverse(edgeInObject));
+    const Pose2 qb = compose(compose(qa, edgeInObject), {d(rng), d(rng), yaw(rng)});
+    const Pose2 ea = edgePoseForGrasp(scene, qa, g), eb = edgePoseForGrasp(scene, qb, g);
+    if (sameCurve(rs.path(ea, eb), rs.path(eb, ea).reversed())) continue;
+    MultiplexedRoadmaps roadmaps(scene, world, validator, rs, walking, walks, settings, nullptr);
+    roadmaps.addObjectConfig(qa, NodeKind::Guard);
+    roadmaps.addObjectConfig(qb, NodeKind::Guard);
+    const Roadmap& r = roadmaps.graspRoadmap(g);
+    if (r.edgeCount() != 1) continue;
+    const RoadmapEdge& e = r.edge(0);
+    const PlanarPath made = rs.path(edgePoseForGrasp(scene, r.node(e.a).q, g),
+                                    edgePoseForGrasp(scene, r.node(e.b).q, g));
+    EXPECT_TRUE(sameCurve(roadmaps.transferPath(g, e.a, e.b), made));
+    EXPECT_TRUE(sameCurve(roadmaps.transferPath(g, e.b, e.a), made.reversed()));
+    // The shortest path steered the other way is another curve.
+    EXPECT_FALSE(sameCurve(rs.path(edgePoseForGrasp(scene, r.node(e.b).q, g),
+                                   edgePoseForGrasp(scene, r.node(e.a).q, g)),
+                           made.reversed()));
+    return;
+  }
+  FAIL() << "no joined pair of poses with a Reeds-Shepp tie";
 }
 
 }  // namespace
