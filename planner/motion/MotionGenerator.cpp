@@ -506,16 +506,14 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       const Eigen::Isometry3d toWaist = base.inverse();
       for (int h = 0; h < 2; ++h) {
         const int hand = links[2 + h];
-        const int wrist = model
-                              .joints()[static_cast<std::size_t>(
-                                  model.links()[static_cast<std::size_t>(hand)].parentJoint)]
-                              .parentLink;
+        const int joint = model.links()[static_cast<std::size_t>(hand)].parentJoint;
         Eigen::Vector3d& rest = restInWaist[static_cast<std::size_t>(h)];
         rest = toWaist * ik.linkPoses()[hand].translation();
-        if (shoulders[static_cast<std::size_t>(h)] >= 0)
-          rest.y() -=
-              (toWaist * ik.linkPoses()[wrist].translation()).y() -
-              (toWaist * ik.linkPoses()[shoulders[static_cast<std::size_t>(h)]].translation()).y();
+        if (joint < 0 || shoulders[static_cast<std::size_t>(h)] < 0) continue;
+        const int wrist = model.joints()[static_cast<std::size_t>(joint)].parentLink;
+        rest.y() -=
+            (toWaist * ik.linkPoses()[wrist].translation()).y() -
+            (toWaist * ik.linkPoses()[shoulders[static_cast<std::size_t>(h)]].translation()).y();
       }
     }
     // The IK's shortfalls, said as what the robot cannot do.
