@@ -20,6 +20,7 @@ struct MotionArgs {
   std::string out;
   double dt = 0.01;
   bool no_timings = false;
+  bool strict_contacts = false;
 };
 
 int runMotion(const MotionArgs& args) {
@@ -41,6 +42,7 @@ int runMotion(const MotionArgs& args) {
 
   MotionSettings settings;
   settings.dt = args.dt;
+  settings.checks.link_contacts_fail = args.strict_contacts;
   MotionResult result = generateMotion(scene, plan, *model, loaded->world, settings);
   if (!result.ok) {
     std::cout << args.plan << ": cannot be executed: " << result.message << "\n";
@@ -90,6 +92,9 @@ void addMotionCommand(CLI::App& app, CommandRun& run) {
       ->check(CLI::Range(0.001, 0.1));
   sub->add_flag("--no-timings", args->no_timings,
                 "leave the generation time out of the file, so two runs give identical files");
+  sub->add_flag("--strict-contacts", args->strict_contacts,
+                "refuse the motion (exit 1) when a link touches an obstacle, the box beyond the "
+                "hands, or another link; without it these contacts are counted and warned about");
   sub->callback([&run, args] { run = [args] { return runMotion(*args); }; });
 }
 

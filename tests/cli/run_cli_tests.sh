@@ -165,6 +165,10 @@ contains "motion summary figures" "$out" " pivots, "
 [ "$(printf '%s\n' "$out" | wc -l)" = 1 ] || fail "motion: one line of summary, got: $out"
 contains "motion file format" "$(head -c 100 "$tmp/one.motion.json")" '"format": "pivot-motion/1"'
 contains "motion file summary" "$(tail -c 300 "$tmp/one.motion.json")" '"joint_limit_violations": 0'
+contains "motion warns of link contacts" "$err" "warning: links touch "
+expect 1 "motion refusing link contacts" -- "$pivot" motion scenes/one_passage.json "$tmp/motion.plan.json" --strict-contacts --out "$tmp/strict.motion.json"
+contains "strict motion names the link" "$out" " touches "
+[ ! -e "$tmp/strict.motion.json" ] || fail "a refused motion wrote a file"
 expect 0 "motion again" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c1.json" --no-timings
 expect 0 "motion once more" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c2.json" --no-timings
 cmp -s "$tmp/c1.json" "$tmp/c2.json" || fail "same plan, different motion files"
