@@ -70,9 +70,7 @@ void RobotGeometry::build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawL
 namespace pivot::render {
 
 Eigen::VectorXd standingConfiguration(const RobotModel& model) {
-  bool hrp2 = true;
-  for (const std::string& name : hrp2JointNames()) hrp2 = hrp2 && model.jointIndex(name) >= 0;
-  if (hrp2) return halfSittingPose(model);
+  if (hasHrp2Joints(model)) return halfSittingPose(model);
   return Eigen::VectorXd::Zero(model.dof())
       .cwiseMax(model.lowerLimits())
       .cwiseMin(model.upperLimits());

@@ -8,7 +8,6 @@
 #include "Command.h"
 #include "SceneLoading.h"
 #include "motion/MotionCheck.h"
-#include "motion/MotionCheck.h"
 #include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanPlayback.h"
@@ -193,13 +192,8 @@ int runRender(const RenderArgs& args) {
       if (!urdf) throw InputError(args.motion + ": robot: file '" + motion->robot + "' not found");
       const RobotModel model = RobotModel::load(*urdf);
       std::vector<bool> contacts;
-      if (layers.has(render::Layer::Contacts)) {
-        try {
-          contacts = linksInContact(scene, loaded->world, model, *motion, frame);
-        } catch (const InputError&) {
-          // Not an HRP-2-like model: no contacts to show.
-        }
-      }
+      if (layers.has(render::Layer::Contacts))
+        contacts = linksInContact(scene, loaded->world, model, *motion, frame);
       render::RobotGeometry(model).build(*motion, frame, robotBody, &contacts);
       robotContacts = std::find(contacts.begin(), contacts.end(), true) != contacts.end();
     } catch (const InputError& e) {

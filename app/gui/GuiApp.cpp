@@ -447,13 +447,8 @@ render::Status GuiApp::drawViewport() {
     state_.orbit.target = {frame.base.translation().x(), frame.base.translation().y(), 0.6};
     if (robot_ && robotGeometry_ && state_.layers.has(render::Layer::Robot)) {
       std::vector<bool> contacts;
-      if (state_.layers.has(render::Layer::Contacts) && state_.world) {
-        try {
-          contacts = linksInContact(state_.scene, *state_.world, *robot_, *m, frame);
-        } catch (const InputError&) {
-          // Not an HRP-2-like model: no contacts to show.
-        }
-      }
+      if (state_.layers.has(render::Layer::Contacts) && state_.world)
+        contacts = linksInContact(state_.scene, *state_.world, *robot_, *m, frame);
       robotGeometry_->build(*m, frame, robotBody, &contacts);
       f.robot = &robotBody;
       f.robotContacts = std::find(contacts.begin(), contacts.end(), true) != contacts.end();

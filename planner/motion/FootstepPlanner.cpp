@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
+
+#include "motion/Fixed.h"
 
 namespace pivot {
 
@@ -45,17 +46,6 @@ bool samePlace(const Pose2& a, const Pose2& b) {
   return planarDistance(a, b) < kSamePlaceM && angleDistance(a, b) < kSamePlaceRad;
 }
 
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  return buf;
-}
-
-double smoothStep(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-}
-
 }  // namespace
 
 const char* footName(Foot foot) {
@@ -85,19 +75,21 @@ bool stepAllowed(const Pose2& stance, Foot swing, const Pose2& landing, const Fo
     return false;
   };
   if (d.x > s.max_forward + 1e-12)
-    return no("a step of " + fmt(d.x) + " m forward (at most " + fmt(s.max_forward) + ")");
-  if (d.x < -s.max_backward - 1e-12)
-    return no("a step of " + fmt(-d.x) + " m backward (at most " + fmt(s.max_backward) + ")");
-  if (side * d.y < s.min_width - 1e-12)
-    return no("feet " + fmt(side * d.y) + " m apart (at least " + fmt(s.min_width) + ")");
-  if (side * d.y > s.step_width + s.max_outward + 1e-12)
-    return no("feet " + fmt(side * d.y) + " m apart (at most " + fmt(s.step_width + s.max_outward) +
+    return no("a step of " + fixed(d.x, 3) + " m forward (at most " + fixed(s.max_forward, 3) +
               ")");
+  if (d.x < -s.max_backward - 1e-12)
+    return no("a step of " + fixed(-d.x, 3) + " m backward (at most " + fixed(s.max_backward, 3) +
+              ")");
+  if (side * d.y < s.min_width - 1e-12)
+    return no("feet " + fixed(side * d.y, 3) + " m apart (at least " + fixed(s.min_width, 3) + ")");
+  if (side * d.y > s.step_width + s.max_outward + 1e-12)
+    return no("feet " + fixed(side * d.y, 3) + " m apart (at most " +
+              fixed(s.step_width + s.max_outward, 3) + ")");
   if (std::abs(d.yaw) > s.max_turn + 1e-12)
-    return no("a turn of " + fmt(d.yaw) + " rad (at most " + fmt(s.max_turn) + ")");
+    return no("a turn of " + fixed(d.yaw, 3) + " rad (at most " + fixed(s.max_turn, 3) + ")");
   if (lateralGap(stance, side, landing, s) < s.sole_gap ||
       lateralGap(landing, -side, stance, s) < s.sole_gap)
-    return no("soles closer than " + fmt(s.sole_gap) + " m");
+    return no("soles closer than " + fixed(s.sole_gap, 3) + " m");
   return true;
 }
 
@@ -195,6 +187,15 @@ FootstepPlan stepsTo(const Stance& start, const Pose2& target, const FootstepSet
   for (int i = 0; i <= pieces; ++i)
     path.push_back(interpolateLinear(from, target, static_cast<double>(i) / pieces));
   return stepsAlong(start, path, s);
+}
+
+double smoothStep(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+}
+
+Pose2 floorPose(const Eigen::Isometry3d& t) {
+  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
 }
 
 Eigen::Isometry3d solePose(const Pose2& pose) {

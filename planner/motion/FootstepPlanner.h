@@ -102,6 +102,11 @@ FootstepPlan stepsTo(const Stance& start, const Pose2& target, const FootstepSet
 Eigen::Isometry3d swingFootPose(const Footstep& step, double u, const FootstepSettings& settings);
 /// A foot standing flat on the floor at `pose`.
 Eigen::Isometry3d solePose(const Pose2& pose);
+/// Where a frame stands on the floor: its position and heading (the inverse of solePose).
+Pose2 floorPose(const Eigen::Isometry3d& t);
+/// The minimum-jerk time law 10u^3 - 15u^4 + 6u^5 on [0, 1] (clamped): no speed or acceleration
+/// at either end.
+double smoothStep(double u);
 
 /// The convex hull (counter-clockwise) of the soles in contact.
 std::vector<Eigen::Vector2d> supportPolygon(const Stance& stance, bool left, bool right,

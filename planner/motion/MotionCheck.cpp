@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 
 #include "collision/CollisionWorld.h"
+#include "motion/Fixed.h"
 #include "motion/ZmpPreviewControl.h"
 #include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
@@ -20,16 +20,6 @@ namespace {
 constexpr double kRecheckDistance = 1e-3;
 // Joint positions may sit this far past a limit (rounding in a file), rad.
 constexpr double kLimitSlack = 1e-6;
-
-std::string fmt(double x, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
-
-Pose2 floorPose(const Eigen::Isometry3d& t) {
-  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
-}
 
 // Which face of the box a point in the box frame lies on: axis (0 x, 1 y, 2 z) and side (+-1),
 // or nothing when it is not within `tolerance` of a face's plane and inside the face.
@@ -57,8 +47,8 @@ std::vector<bool> linksInContact(const Scene& scene, const CollisionWorld& world
   std::vector<bool> touching(model.links().size(), false);
   const int hands[2] = {model.linkIndex(motion.links.left_hand),
                         model.linkIndex(motion.links.right_hand)};
-  if (motion.joint_names != model.jointNames() || frame.q.size() != model.dof() || hands[0] < 0 ||
-      hands[1] < 0)
+  if (!hasHrp2Joints(model) || motion.joint_names != model.jointNames() ||
+      frame.q.size() != model.dof() || hands[0] < 0 || hands[1] < 0)
     return touching;
   const RobotBody body = hrp2Body(model);
   Solid box;
@@ -107,7 +97,7 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
     if (!report.ok) return;
     report.ok = false;
     report.frame = static_cast<int>(frame);
-    report.message = "t = " + fmt(motion.frames[frame].t, 2) + " s (frame " +
+    report.message = "t = " + fixed(motion.frames[frame].t, 2) + " s (frame " +
                      std::to_string(frame) + "): " + what;
   };
   if (motion.joint_names != model.jointNames()) {
@@ -168,12 +158,13 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
     const double comError = (centerOfMass(model, poses) - f.com).norm();
     report.max_com_error_m = std::max(report.max_com_error_m, comError);
     if (comError > s.com_tolerance_m)
-      fail(i, "the stored CoM is " + fmt(comError * 1000.0, 3) + " mm from the configuration's");
+      fail(i, "the stored CoM is " + fixed(comError * 1000.0, 3) + " mm from the configuration's");
     for (int j = 0; j < model.dof(); ++j) {
       if (f.q[j] >= lower[j] - kLimitSlack && f.q[j] <= upper[j] + kLimitSlack) continue;
       ++report.joint_limit_violations;
-      fail(i, "joint " + model.jointNames()[static_cast<std::size_t>(j)] + " at " + fmt(f.q[j], 4) +
-                  " rad is outside [" + fmt(lower[j], 4) + ", " + fmt(upper[j], 4) + "]");
+      fail(i, "joint " + model.jointNames()[static_cast<std::size_t>(j)] + " at " +
+                  fixed(f.q[j], 4) + " rad is outside [" + fixed(lower[j], 4) + ", " +
+                  fixed(upper[j], 4) + "]");
     }
 
     // Feet: support feet flat on the floor and still.
@@ -189,8 +180,8 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
       const double lift = std::abs(sole.translation().z());
       const double tilt = std::acos(std::clamp(sole.linear()(2, 2), -1.0, 1.0));
       if (lift > s.foot_slip_m || tilt > s.foot_slip_rad)
-        fail(i, std::string("the ") + name + " support foot is " + fmt(lift * 1000.0, 2) +
-                    " mm off the floor and tilted " + fmt(tilt, 4) + " rad");
+        fail(i, std::string("the ") + name + " support foot is " + fixed(lift * 1000.0, 2) +
+                    " mm off the floor and tilted " + fixed(tilt, 4) + " rad");
       if (!wasSupport[foot]) {
         anchor[foot] = sole;
         wasSupport[foot] = true;
@@ -200,8 +191,8 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
           Eigen::AngleAxisd(sole.linear() * anchor[foot].linear().transpose()).angle();
       report.max_foot_slip_m = std::max(report.max_foot_slip_m, slip);
       if (slip > s.foot_slip_m || turn > s.foot_slip_rad)
-        fail(i, std::string("the ") + name + " support foot slipped " + fmt(slip * 1000.0, 3) +
-                    " mm, " + fmt(turn, 4) + " rad");
+        fail(i, std::string("the ") + name + " support foot slipped " + fixed(slip * 1000.0, 3) +
+                    " mm, " + fixed(turn, 4) + " rad");
     }
 
     // Hands: fixed contact points on two opposite side faces while grasped.
@@ -226,7 +217,7 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
         report.max_hand_error_m = std::max(report.max_hand_error_m, error);
         if (error > s.hand_tolerance_m)
           fail(i, std::string("the ") + (h == 0 ? "left" : "right") + " hand is " +
-                      fmt(error * 100.0, 2) + " cm from its contact point on the box");
+                      fixed(error * 100.0, 2) + " cm from its contact point on the box");
       }
     }
     wasGrasp = f.grasp;
@@ -236,7 +227,7 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
     const auto count = [&](const std::optional<BodyContact>& c, LinkContacts& contacts) {
       if (!c) return;
       const std::string what = c->link + " touches " + c->other;
-      if (contacts.frames++ == 0) contacts.first = "t = " + fmt(f.t, 2) + " s: " + what;
+      if (contacts.frames++ == 0) contacts.first = "t = " + fixed(f.t, 2) + " s: " + what;
       if (s.link_contacts_fail) fail(i, what);
     };
     count(body.obstacleContact(world, poses), report.obstacle_contacts);
@@ -273,15 +264,16 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
     const MotionFrame& f = motion.frames[i];
     const double stored = (f.zmp - zmp[i]).norm();
     if (stored > 1e-3)
-      fail(i, "the stored ZMP is " + fmt(stored * 1000.0, 1) +
+      fail(i, "the stored ZMP is " + fixed(stored * 1000.0, 1) +
                   " mm from the cart-table ZMP of the CoM");
     const std::vector<Eigen::Vector2d> polygon = supportPolygon(
         stances[i], f.support != Support::Right, f.support != Support::Left, feetShape);
     const double margin = polygonMargin(polygon, zmp[i]);
     report.min_zmp_margin_m = std::min(report.min_zmp_margin_m, margin);
     if (margin < s.zmp_margin_m)
-      fail(i, "the ZMP is " + fmt(margin * 100.0, 2) + " cm inside the " + supportName(f.support) +
-                  " support polygon (at least " + fmt(s.zmp_margin_m * 100.0, 1) + " cm)");
+      fail(i, "the ZMP is " + fixed(margin * 100.0, 2) + " cm inside the " +
+                  supportName(f.support) + " support polygon (at least " +
+                  fixed(s.zmp_margin_m * 100.0, 1) + " cm)");
   }
   return report;
 }

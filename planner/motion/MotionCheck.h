@@ -81,7 +81,7 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
 
 /// The links that touch something at `frame` (an obstacle, the box beyond the hands, another
 /// link; as checkMotion counts them), a mask over `model`'s links, for a viewer to show. All
-/// false when the motion's joints are not the model's.
+/// false when the motion's joints are not the model's or the model is not HRP-2-like.
 std::vector<bool> linksInContact(const Scene& scene, const CollisionWorld& world,
                                  const RobotModel& model, const Motion& motion,
                                  const MotionFrame& frame);

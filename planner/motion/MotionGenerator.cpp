@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "collision/CollisionWorld.h"
+#include "motion/Fixed.h"
 #include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
 
@@ -23,12 +24,6 @@ constexpr int kInitialIterations = 400;
 // The feet and the CoM must come out of every solve this exact, m.
 constexpr double kExactTolerance = 1e-7;
 
-std::string fmt(double x, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
-
 std::string poseText(const Pose2& p) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", p.x, p.y, p.yaw);
@@ -42,11 +37,6 @@ std::string segmentLabel(const Plan& plan, int segment) {
          (plan.segments[static_cast<std::size_t>(segment)].type == PlanSegment::Type::Transfer
               ? " (transfer)"
               : " (transit)");
-}
-
-double smoothStep(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
 }
 
 enum class Hands { Free, Reach, Hold, Leave };
@@ -98,40 +88,36 @@ class Timeline {
     message_ = segmentLabel(*plan_, segment) + ": " + why;
     return false;
   }
-  void stand(double duration, MotionPhase phase, Hands hands, const BoxState& box) {
-    Interval in;
+  // Appends the next interval, from now until `t1`, in the current stance.
+  Interval& append(double t1, MotionPhase phase, Hands hands, const BoxState& box) {
+    Interval& in = intervals.emplace_back();
     in.t0 = now_;
-    in.t1 = now_ + duration;
+    in.t1 = t1;
     in.segment = segment_;
     in.phase = phase;
     in.stance = stance_;
     in.box = box;
     in.hands = hands;
     in.contacts = contacts_;
-    intervals.push_back(in);
-    now_ = in.t1;
+    return in;
+  }
+  void stand(double duration, MotionPhase phase, Hands hands, const BoxState& box) {
+    now_ = append(now_ + duration, phase, hands, box).t1;
   }
   bool walk(const FootstepPlan& fp, MotionPhase phase, Hands hands, const BoxState& box,
             const std::string& what) {
     if (!fp.ok) return fail(segment_, what + ": " + fp.message);
     for (const Footstep& step : fp.steps) {
-      Interval in;
-      in.t0 = now_;
-      in.t1 = now_ + s_.footsteps.double_support_s + s_.footsteps.single_support_s;
-      in.segment = segment_;
-      in.phase = phase;
-      in.stance = stance_;
+      Interval& in = append(now_ + s_.footsteps.double_support_s + s_.footsteps.single_support_s,
+                            phase, hands, box);
       in.step = step;
-      in.box = box;
-      in.hands = hands;
-      in.contacts = contacts_;
-      intervals.push_back(in);
+      const double end = in.t1;
       // The event is the lift-off, after the ZMP has moved onto the stance foot.
       events.push_back({now_ + s_.footsteps.double_support_s, MotionEventType::Step,
                         "segment " + std::to_string(segment_) + ": " + footName(step.foot) +
                             " foot to " + poseText(step.to)});
       stance_.foot(step.foot) = step.to;
-      now_ = in.t1;
+      now_ = end;
       ++steps;
     }
     return true;
@@ -227,7 +213,7 @@ bool Timeline::transfer(const PlanSegment& planned) {
     events.push_back({now_, MotionEventType::Pivot,
                       "segment " + std::to_string(segment_) + ": pivot " + std::to_string(i + 1) +
                           " of " + std::to_string(n) + " about the " +
-                          (p.vertex == 0 ? "left" : "right") + " vertex by " + fmt(p.angle, 3) +
+                          (p.vertex == 0 ? "left" : "right") + " vertex by " + fixed(p.angle, 3) +
                           " rad"});
     stand(duration, MotionPhase::Pivot, Hands::Hold, moving(i + 1));
     ++pivots;
@@ -438,8 +424,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       targets.feet[static_cast<std::size_t>(f)] = swing;
       targets.feet[static_cast<std::size_t>(1 - f)] =
           solePose(in.stance.foot(otherFoot(in.step->foot)));
-      feet.foot(in.step->foot) = {swing.translation().x(), swing.translation().y(),
-                                  std::atan2(swing.linear()(1, 0), swing.linear()(0, 0))};
+      feet.foot(in.step->foot) = floorPose(swing);
     } else {
       targets.feet = {solePose(in.stance.left), solePose(in.stance.right)};
     }
@@ -517,20 +502,20 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       }
     }
     // The IK's shortfalls, said as what the robot cannot do.
-    const std::string where = segmentLabel(plan, in.segment) + ": t = " + fmt(t, 2) + " s: ";
+    const std::string where = segmentLabel(plan, in.segment) + ": t = " + fixed(t, 2) + " s: ";
     if (r.feet_error > kExactTolerance)
       return failed(in.segment, where + "the feet cannot be placed (" +
-                                    fmt(r.feet_error * 1000.0, 2) + " mm off)");
+                                    fixed(r.feet_error * 1000.0, 2) + " mm off)");
     if (r.com_error > kExactTolerance)
       return failed(in.segment, where + "the centre of mass cannot follow its trajectory (" +
-                                    fmt(r.com_error * 1000.0, 2) + " mm off)");
+                                    fixed(r.com_error * 1000.0, 2) + " mm off)");
     if (in.hands == Hands::Hold) {
       const double worst = std::max(r.hand_error[0], r.hand_error[1]);
       if (worst > settings.checks.hand_tolerance_m)
         return failed(in.segment, where + "the " +
                                       (r.hand_error[0] >= r.hand_error[1] ? "left" : "right") +
                                       " hand cannot reach its contact point on the box (" +
-                                      fmt(worst * 100.0, 1) + " cm away)");
+                                      fixed(worst * 100.0, 1) + " cm away)");
     }
 
     MotionFrame frame;

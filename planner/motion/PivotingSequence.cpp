@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -10,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "collision/CollisionWorld.h"
+#include "motion/Fixed.h"
 
 namespace pivot {
 
@@ -438,12 +438,6 @@ const char* vertexName(int v) {
   return v == 0 ? "left" : "right";
 }
 
-std::string fmt(double x, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
-
 }  // namespace
 
 Pose2 rotateAbout(const Pose2& pose, const Eigen::Vector2d& center, double angle) {
@@ -508,7 +502,7 @@ PivotingSequence planPivoting(const Scene& scene, const PlanSegment& transfer,
   const double reach = 2.0 * edgeLength * settings.max_angle + 0.05;
   auto where = [&](double sigma) {
     return "sample " + std::to_string(ref.nearest(sigma)) +
-           " (s = " + fmt(ref.arcLength(sigma), 2) + " m)";
+           " (s = " + fixed(ref.arcLength(sigma), 2) + " m)";
   };
 
   const Tracker tracker(ref, pv, settings, reach);
@@ -526,9 +520,9 @@ PivotingSequence planPivoting(const Scene& scene, const PlanSegment& transfer,
         seq.failed_arc_length = ref.arcLength(sigma);
         if (why == Tracker::Failure::Collision)
           return fail(where(sigma) + ": the box's footprint collides while pivoting about the " +
-                      vertexName(vertex) + " vertex, even by " + fmt(smallest, 4) + " rad");
+                      vertexName(vertex) + " vertex, even by " + fixed(smallest, 4) + " rad");
         return fail(where(sigma) + ": no pivot about the " + vertexName(vertex) +
-                    " vertex advances within " + fmt(settings.tolerance, 3) +
+                    " vertex advances within " + fixed(settings.tolerance, 3) +
                     " m of the edge path");
       }
       const Pivot p = pv.make(edge, vertex, c->angle, ref.nearest(c->match.sigma));
@@ -601,7 +595,7 @@ PivotingSequence planPivoting(const Scene& scene, const PlanSegment& transfer,
       seq.failed_sample = ref.size() - 1;
       seq.failed_arc_length = ref.arcLength(ref.size() - 1);
       return fail(where(ref.size() - 1) + ": no free correction pivots reach the final pose (" +
-                  fmt(em * 100.0, 1) + " cm, " + fmt(er * 180.0 / std::numbers::pi, 1) +
+                  fixed(em * 100.0, 1) + " cm, " + fixed(er * 180.0 / std::numbers::pi, 1) +
                   " deg away)");
     }
     std::tie(em, er) = errors(edge);

@@ -45,6 +45,12 @@ Eigen::VectorXd halfSittingPose(const RobotModel& model) {
   return q;
 }
 
+bool hasHrp2Joints(const RobotModel& model) {
+  for (const std::string& name : hrp2JointNames())
+    if (model.jointIndex(name) < 0) return false;
+  return true;
+}
+
 RobotBody hrp2Body(const RobotModel& model) {
   Eigen::Isometry3d standing = Eigen::Isometry3d::Identity();
   standing.translation().z() = kHrp2HalfSittingWaistHeight;
