@@ -56,6 +56,14 @@ struct MotionSettings {
   /// swinging the heavy trunk with every sway of the pelvis.
   double chest_yaw_cost = 1000.0;
   double chest_pitch_cost = 10.0;
+  /// While the hands are at the box, each elbow's axis stays this far out from the chest's
+  /// mid-plane, m: HRP-2's chest is 0.32 m wide and its elbow 0.048 m in radius, and the pelvis
+  /// sways 5 cm under the chest with every step.
+  double elbow_clearance = 0.25;
+  /// While the hands are at the box, each wrist's axis stays this far outside the box's side
+  /// face, m: the forearm is 0.04 m in radius, and the palm's tilt within the IK's palm cone
+  /// would bring it over the box's top edge.
+  double wrist_clearance = 0.055;
   /// Standing time before the first and after the last action, s: longer than the ZMP
   /// preview (1.6 s), so the CoM starts at rest and not with a jerk towards the first step.
   double rest_time_s = 2.0;

@@ -106,7 +106,7 @@ void WholeBodyIk::iterate(const WholeBodyTargets& t, Eigen::Isometry3d& base, Ei
   int total = 0;
   for (int foot = 0; foot < 2; ++foot)
     if (t.feet[static_cast<std::size_t>(foot)]) total += 6;
-  total += 3 + 6 + 9;
+  total += 3 + 6 + 9 + static_cast<int>(t.clearances.size());
   if (rows_.rows() < total) rows_.resize(total, n);
   if (errors_.size() < total) errors_.resize(total);
   int row = 0;
@@ -185,6 +185,25 @@ void WholeBodyIk::iterate(const WholeBodyTargets& t, Eigen::Isometry3d& base, Ei
           alignmentError(normal, t.palm_normals[static_cast<std::size_t>(hand)]->normalized(),
                          settings_.palm_cone);
       row += 3;
+    }
+    for (const LinkClearance& c : t.clearances) {
+      const Eigen::Isometry3d reference = c.reference < 0
+                                              ? Eigen::Isometry3d::Identity()
+                                              : poses_[static_cast<std::size_t>(c.reference)];
+      const Eigen::Vector3d local =
+          reference.inverse() * poses_[static_cast<std::size_t>(c.link)].translation();
+      const double shortfall = c.minimum - c.direction.dot(local - c.origin);
+      if (shortfall <= 0.0) continue;
+      // The point's velocity along the normal, relative to the point of `reference` it passes.
+      const Eigen::RowVector3d normal = (reference.linear() * c.direction).transpose();
+      frameJacobian(model_, poses_, c.link, Eigen::Vector3d::Zero(), frameJ_);
+      rows_.row(row) = normal * frameJ_.topRows<3>();
+      if (c.reference >= 0) {
+        frameJacobian(model_, poses_, c.reference, local, frameJ_);
+        rows_.row(row) -= normal * frameJ_.topRows<3>();
+      }
+      errors_[row] = settings_.clearance_gain * shortfall;
+      ++row;
     }
     end(4);
   }

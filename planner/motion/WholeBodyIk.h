@@ -32,6 +32,8 @@ struct WholeBodyIkSettings {
   /// A palm's normal within this angle of its target counts as aligned, rad: HRP-2's shoulder
   /// roll barely turns the arm inwards, so an exact alignment would take the chest's yaw.
   double palm_cone = 0.35;
+  /// Fraction of a clearance's shortfall corrected per iteration.
+  double clearance_gain = 0.5;
   /// Fraction of the posture error corrected per iteration.
   double posture_gain = 0.05;
   /// Joints stay this far inside their limits, rad.
@@ -42,9 +44,21 @@ struct WholeBodyIkSettings {
   double velocity_scale = 1.0;
 };
 
+/// One link's origin kept on the far side of a plane: its coordinate along `direction` (a unit
+/// vector), measured from `origin`, stays at least `minimum`. The plane is fixed in the
+/// `reference` link, or in the world when `reference` is -1. A one-sided task: it pushes the
+/// link out only where it is closer.
+struct LinkClearance {
+  int link = -1;
+  int reference = -1;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitY();
+  double minimum = 0.0;
+};
+
 /// What the robot should do in one frame, in priority order: support feet fixed, swing foot on
-/// its trajectory, CoM on its trajectory, hands on their points, waist upright and palms facing
-/// their normals, then the posture.
+/// its trajectory, CoM on its trajectory, hands on their points, waist upright, palms facing
+/// their normals and links clear of each other, then the posture.
 struct WholeBodyTargets {
   /// Sole poses; `support` says which feet stand (priority 1); a foot that is not support but has
   /// a pose swings along it (priority 2).
@@ -56,6 +70,10 @@ struct WholeBodyTargets {
   std::array<std::optional<Eigen::Vector3d>, 2> hands;  ///< [0] left, [1] right
   /// Where each palm's normal should point (priority 5), with the hands.
   std::array<std::optional<Eigen::Vector3d>, 2> palm_normals;
+  /// Links kept clear of other links or of planes in the world (priority 5, shared with the
+  /// orientations: a least-squares compromise where they conflict): the elbows of the chest,
+  /// the wrists of the box.
+  std::vector<LinkClearance> clearances;
   /// The waist upright with this heading (priority 5).
   double waist_yaw = 0.0;
   /// The posture (priority 6); empty: the one the solver was made with.
@@ -143,7 +161,7 @@ class WholeBodyIk {
   Eigen::MatrixXd reduced_, scaled_;
   Eigen::VectorXd wish_;
   Eigen::VectorXd exactStep_, heldStep_;
-  std::array<Eigen::VectorXd, 3> softSteps_;  // hands, orientations, posture
+  std::array<Eigen::VectorXd, 3> softSteps_;  // hands, orientations and clearances, posture
   std::vector<bool> held_;
   double feetError_ = 0.0, comError_ = 0.0;
 };

@@ -19,7 +19,9 @@
 #include "motion/MotionJson.h"
 #include "optimize/PlanningRun.h"
 #include "plan/PlanJson.h"
+#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
+#include "robot/RobotBody.h"
 #include "scene/SceneJson.h"
 
 namespace pivot {
@@ -268,6 +270,33 @@ void expectBoxAndFeetClear(const Generated& gen) {
   EXPECT_EQ(footHits, 0);
 }
 
+void expectLinksClearOfTheBoxAndEachOther(const Generated& gen) {
+  ASSERT_TRUE(gen.result.ok) << gen.result.message;
+  const Motion& m = gen.result.motion;
+  const RobotBody body = hrp2Body(hrp2());
+  const Links l = links();
+  const std::vector<bool> holding = wristsOn(hrp2(), body, {l.hands[0], l.hands[1]});
+  Solid box;
+  box.size = {gen.scene.object_sx, gen.scene.object_sy, gen.scene.object_sz};
+  std::vector<Eigen::Isometry3d> poses;
+  int boxContacts = 0, selfContacts = 0;
+  std::string first;
+  for (std::size_t i = 0; i < m.frames.size(); i += 3) {
+    const MotionFrame& f = m.frames[i];
+    forwardKinematics(hrp2(), f.base, f.q, poses);
+    box.pose = f.object;
+    const std::optional<BodyContact> inBox = body.solidContact(box, "box", poses, holding);
+    const std::optional<BodyContact> self = body.selfContact(poses);
+    boxContacts += inBox.has_value();
+    selfContacts += self.has_value();
+    if (first.empty() && (inBox || self))
+      first = "t = " + std::to_string(f.t) + ": " + (inBox ? inBox->link : self->link) + " - " +
+              (inBox ? inBox->other : self->other);
+  }
+  EXPECT_EQ(boxContacts, 0) << first;
+  EXPECT_EQ(selfContacts, 0) << first;
+}
+
 // One test per scene, as making a motion takes seconds and each test runs in its own process.
 class PlannedMotion : public ::testing::TestWithParam<const char*> {};
 
@@ -282,14 +311,16 @@ TEST_P(PlannedMotion, PassesEveryCheckRecomputedFromItsFrames) {
       {"feet", expectFeetStillOrLiftingFlat},
       {"joints", expectJointsWithinLimitsAndSpeeds},
       {"ZMP", expectZmpInsideTheSupportPolygon},
-      {"collisions", expectBoxAndFeetClear}};
+      {"collisions", expectBoxAndFeetClear},
+      {"links", expectLinksClearOfTheBoxAndEachOther}};
   for (const auto& [what, check] : checks) {
     SCOPED_TRACE(what);
     check(gen);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Seed1, PlannedMotion, ::testing::Values("one_passage", "two_passages"));
+INSTANTIATE_TEST_SUITE_P(Seed1, PlannedMotion,
+                         ::testing::Values("open_room", "one_passage", "two_passages"));
 
 // The corridor of hand-made plans: a transfer, a walk round the box, a transfer.
 struct Corridor {

@@ -123,6 +123,46 @@ TEST(WholeBodyIk, PostureBringsTheUpperBodyBackWithoutMovingTheFeet) {
   EXPECT_LT(report.com_error, 1e-9);
 }
 
+TEST(WholeBodyIk, ClearancesKeepLinksOutsideTheirPlanesWithTheHandsStillOnTheirPoints) {
+  WholeBodyIk ik(hrp2(), halfSittingPose(hrp2()));
+  ik.setPostureWeights(legsFree());
+  const int elbow = hrp2().linkIndex("RARM_LINK3");
+  const int chest = hrp2().linkIndex("CHEST_LINK1");
+  const int wrist = hrp2().linkIndex("LARM_LINK5");
+  WholeBodyTargets t = standing(0.74);
+  t.hands = {Eigen::Vector3d(0.3, 0.2, 0.6), Eigen::Vector3d(0.3, -0.2, 0.6)};
+  t.palm_normals = {Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0)};
+  struct Solved {
+    WholeBodyIkReport report;
+    double elbowOut = 0.0;  // the right elbow's distance from the chest's mid-plane
+    double wristHeight = 0.0;
+  };
+  const auto solve = [&](const WholeBodyTargets& targets) {
+    Robot r;
+    Solved s;
+    for (int i = 0; i < 200; ++i) s.report = ik.solve(targets, r.base, r.q);
+    const auto& p = ik.linkPoses();
+    s.elbowOut = -(p[chest].inverse() * p[elbow].translation()).y();
+    s.wristHeight = p[wrist].translation().z();
+    return s;
+  };
+  const Solved free = solve(t);
+  ASSERT_LT(free.elbowOut, 0.26);
+  ASSERT_LT(free.wristHeight, 0.68);
+  // The right elbow 27 cm out from the chest's mid-plane; the left wrist above 0.70 m, which
+  // the palm's cone leaves out of reach: it rises as far as the palm lets it.
+  t.clearances = {
+      LinkClearance{elbow, chest, Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitY(), 0.27},
+      LinkClearance{wrist, -1, Eigen::Vector3d(0.0, 0.0, 0.70), Eigen::Vector3d::UnitZ(), 0.0}};
+  const Solved kept = solve(t);
+  EXPECT_GT(kept.elbowOut, 0.27 - 1e-3);
+  EXPECT_GT(kept.wristHeight, free.wristHeight + 0.005);
+  EXPECT_LT(kept.report.hand_error[0], 1e-6);
+  EXPECT_LT(kept.report.hand_error[1], 1e-6);
+  EXPECT_LT(kept.report.feet_error, 1e-9);
+  EXPECT_LT(kept.report.com_error, 1e-9);
+}
+
 TEST(WholeBodyIk, NeedsTheSoleAndHandFrames) {
   const RobotModel arm = RobotModel::load(test::sourceFile("assets/robots/test_arm.urdf"));
   EXPECT_THROW(WholeBodyIk ik(arm, Eigen::VectorXd::Zero(arm.dof())), InputError);
