@@ -20,7 +20,7 @@ struct MotionArgs {
   std::string out;
   double dt = 0.01;
   bool no_timings = false;
-  bool strict_contacts = false;
+  bool allow_contacts = false;
 };
 
 int runMotion(const MotionArgs& args) {
@@ -42,7 +42,7 @@ int runMotion(const MotionArgs& args) {
 
   MotionSettings settings;
   settings.dt = args.dt;
-  settings.checks.link_contacts_fail = args.strict_contacts;
+  settings.checks.link_contacts_fail = !args.allow_contacts;
   MotionResult result = generateMotion(scene, plan, *model, loaded->world, settings);
   if (!result.ok) {
     std::cout << args.plan << ": cannot be executed: " << result.message << "\n";
@@ -66,7 +66,7 @@ int runMotion(const MotionArgs& args) {
                 s.min_zmp_margin_m * 100.0, seconds, seconds > 0.0 ? s.duration_s / seconds : 0.0,
                 args.out.c_str());
   std::cout << buf << "\n";
-  // Measured, not yet refused: say so where it shows.
+  // Allowed (--allow-contacts), not hidden.
   for (const auto& [what, contacts] :
        {std::pair<const char*, const LinkContacts*>{"obstacles", &result.checks.obstacle_contacts},
         {"the box", &result.checks.box_contacts},
@@ -92,9 +92,10 @@ void addMotionCommand(CLI::App& app, CommandRun& run) {
       ->check(CLI::Range(0.001, 0.1));
   sub->add_flag("--no-timings", args->no_timings,
                 "leave the generation time out of the file, so two runs give identical files");
-  sub->add_flag("--strict-contacts", args->strict_contacts,
-                "refuse the motion (exit 1) when a link touches an obstacle, the box beyond the "
-                "hands, or another link; without it these contacts are counted and warned about");
+  sub->add_flag("--allow-contacts", args->allow_contacts,
+                "write the motion even where a link touches an obstacle, the box beyond the "
+                "hands, or another link (counted in its summary and warned about); without it "
+                "such a motion is refused (exit 1)");
   sub->callback([&run, args] { run = [args] { return runMotion(*args); }; });
 }
 

@@ -30,10 +30,9 @@ struct MotionCheckSettings {
   /// Height of the prism that stands for a foot in the collision checks, m.
   double foot_height = 0.12;
   /// Whether a link's collision shape touching an obstacle, the box (beyond the hands) or
-  /// another link fails the motion. Off by default: the contacts are measured and reported,
-  /// but the generator does not yet keep the arms and legs off the box and the walls
-  /// (docs/planner.md, "Whole-body motion").
-  bool link_contacts_fail = false;
+  /// another link fails the motion. Off, the contacts are only counted and reported (to look
+  /// at a motion in a scene changed after planning).
+  bool link_contacts_fail = true;
 };
 
 /// How often the robot's links touch something in 3D over a motion, and the first time.

@@ -286,7 +286,12 @@ Eigen::Vector2d xy(const Pose2& p) {
 Eigen::Vector2d zmpAt(const Interval& in, double t, const FootstepSettings& fs) {
   const double tau = t - in.t0;
   if (in.step) {
-    const Eigen::Vector2d stance = xy(in.stance.foot(otherFoot(in.step->foot)));
+    // On the stance sole, towards the swinging foot's side (its left for the right foot).
+    const Foot standing = otherFoot(in.step->foot);
+    const Pose2& sole = in.stance.foot(standing);
+    const double side = standing == Foot::Right ? 1.0 : -1.0;
+    const Eigen::Vector2d stance =
+        xy(sole) + side * fs.zmp_inward * Eigen::Vector2d(-std::sin(sole.yaw), std::cos(sole.yaw));
     return in.zmp0 + smoothStep(tau / fs.double_support_s) * (stance - in.zmp0);
   }
   const Eigen::Vector2d mid = (xy(in.stance.left) + xy(in.stance.right)) / 2.0;
@@ -312,6 +317,8 @@ HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings
     c.points[static_cast<std::size_t>(h)] = inEdge * point;
     c.normals[static_cast<std::size_t>(h)] = inEdge.linear() * Eigen::Vector3d(0.0, -side, 0.0);
   }
+  c.face = inEdge * Eigen::Vector3d(x0, 0.0, sequence.object_height / 2.0);
+  c.face_normal = inEdge.linear() * Eigen::Vector3d(-1.0, 0.0, 0.0);
   return c;
 }
 
@@ -409,6 +416,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   std::array<std::optional<LinkClearance>, 2> elbowClearance;
   const int chest = model.linkIndex("CHEST_LINK1");
   const std::array<int, 2> wrists = {model.linkIndex("LARM_LINK5"), model.linkIndex("RARM_LINK5")};
+  const std::array<int, 2> knees = {model.linkIndex("LLEG_LINK3"), model.linkIndex("RLEG_LINK3")};
   for (int h = 0; h < 2; ++h) {
     const int elbow = model.linkIndex(h == 0 ? "LARM_LINK3" : "RARM_LINK3");
     if (chest >= 0 && elbow >= 0)
@@ -480,7 +488,11 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       const Eigen::Vector3d point = object * hc.points[static_cast<std::size_t>(h)];
       const Eigen::Vector3d inward = object.linear() * hc.normals[static_cast<std::size_t>(h)];
       const Eigen::Vector3d away = point - settings.hand_clearance * inward;
-      // The wrist outside the face the palm is on.
+      // The knee out of the grasped face, the wrist outside the face the palm is on.
+      if (knees[static_cast<std::size_t>(h)] >= 0)
+        targets.clearances.push_back(
+            LinkClearance{knees[static_cast<std::size_t>(h)], -1, object * hc.face,
+                          object.linear() * hc.face_normal, settings.knee_clearance});
       if (wrists[static_cast<std::size_t>(h)] >= 0)
         targets.clearances.push_back(LinkClearance{wrists[static_cast<std::size_t>(h)], -1, point,
                                                    -inward, settings.wrist_clearance});

@@ -49,8 +49,9 @@ struct MotionSettings {
   /// the side face, and this high above the floor (box frame, untilted), m.
   double contact_inset = 0.05;
   double contact_height = 0.60;
-  /// The hands approach and leave the faces along their normals from this far, m.
-  double hand_clearance = 0.08;
+  /// The hands approach and leave the faces along their normals from this far, m: a little, so
+  /// that beside a wall the elbows stay inside the robot's holding volume.
+  double hand_clearance = 0.03;
   /// Cost of moving the chest's yaw and pitch joints in the IK, relative to 1 for the others:
   /// a costly chest leaves reaching to the arms and balancing to the legs and waist, instead of
   /// swinging the heavy trunk with every sway of the pelvis.
@@ -64,6 +65,9 @@ struct MotionSettings {
   /// face, m: the forearm is 0.04 m in radius, and the palm's tilt within the IK's palm cone
   /// would bring it over the box's top edge.
   double wrist_clearance = 0.055;
+  /// While the hands are at the box, each knee's axis stays this far out from the grasped face,
+  /// m: the knee is 0.05 m in radius, and a pivot swings the face's far end towards it.
+  double knee_clearance = 0.07;
   /// Standing time before the first and after the last action, s: longer than the ZMP
   /// preview (1.6 s), so the CoM starts at rest and not with a jerk towards the first step.
   double rest_time_s = 2.0;
@@ -87,6 +91,9 @@ struct MotionResult {
 struct HandContacts {
   std::array<Eigen::Vector3d, 2> points;
   std::array<Eigen::Vector3d, 2> normals;
+  /// The grasped face: its centre and its outward normal (towards the robot).
+  Eigen::Vector3d face = Eigen::Vector3d::Zero();
+  Eigen::Vector3d face_normal = Eigen::Vector3d::Zero();
 };
 /// Where the hands hold the box of `sequence`: contact_inset from the grasped face along its
 /// two neighbouring faces, contact_height above the floor.

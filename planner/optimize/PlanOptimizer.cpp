@@ -35,7 +35,7 @@ class Optimizer {
   Optimizer(const Scene& scene, const CollisionWorld& world, Rng& rng, Trace* trace,
             const OptimizeSettings& settings)
       : scene_(scene),
-        validator_(world),
+        validator_(world, settings.clearance),
         rs_(scene.planner.turning_radius),
         walking_(
             WalkingSettings{scene.planner.walk_turning_radius, scene.planner.walk_linear_max, 0.3}),

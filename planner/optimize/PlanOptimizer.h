@@ -13,6 +13,7 @@ namespace pivot {
 
 struct OptimizeSettings {
   int shortcut_attempts = 40;  ///< random shortcut attempts per segment
+  double clearance = 0.01;     ///< kept from the obstacles by shortcuts, m (as the planner's)
 };
 
 struct OptimizeReport {

@@ -16,7 +16,10 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
   if (settings.optimize) {
     // Its own generator, so optimizing never changes what the planner drew.
     Rng rng(settings.seed ^ 0x9e3779b97f4a7c15ULL);
-    run.optimization = optimizePlan(scene, planner.world(), run.plan, rng, &planner.trace());
+    OptimizeSettings optimize;
+    optimize.clearance = settings.clearance;
+    run.optimization =
+        optimizePlan(scene, planner.world(), run.plan, rng, &planner.trace(), optimize);
   } else {
     planner.trace().phase(Phase::Done);
   }

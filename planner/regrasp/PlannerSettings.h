@@ -19,6 +19,10 @@ struct RegraspSettings {
   std::uint64_t seed = 1;
   double time_limit_s = 60.0;
   bool optimize = true;
+  /// Every motion the planner makes (and the optimizer's shortcuts) keeps this far from the
+  /// obstacles, m: pivoting swings the box about its planned path, and a path that grazes a
+  /// wall leaves it no room to.
+  double clearance = 0.01;
 
   // Object visibility PRM.
   int visibility_stop = 200;  ///< stop after this many consecutive samples add no guard

@@ -34,7 +34,7 @@ RegraspPlanner::RegraspPlanner(const Scene& scene, const RegraspSettings& settin
       settings_(settings),
       rng_(settings.seed),
       world_(std::make_unique<CollisionWorld>(scene)),
-      validator_(std::make_unique<MotionValidator>(*world_)),
+      validator_(std::make_unique<MotionValidator>(*world_, settings.clearance)),
       steering_(scene.planner.turning_radius),
       walking_(
           WalkingSettings{scene.planner.walk_turning_radius, scene.planner.walk_linear_max, 0.3}) {

@@ -165,10 +165,15 @@ contains "motion summary figures" "$out" " pivots, "
 [ "$(printf '%s\n' "$out" | wc -l)" = 1 ] || fail "motion: one line of summary, got: $out"
 contains "motion file format" "$(head -c 100 "$tmp/one.motion.json")" '"format": "pivot-motion/1"'
 contains "motion file summary" "$(tail -c 300 "$tmp/one.motion.json")" '"joint_limit_violations": 0'
-contains "motion warns of link contacts" "$err" "warning: links touch "
-expect 1 "motion refusing link contacts" -- "$pivot" motion scenes/one_passage.json "$tmp/motion.plan.json" --strict-contacts --out "$tmp/strict.motion.json"
-contains "strict motion names the link" "$out" " touches "
+[ -z "$err" ] || fail "motion one_passage: nothing on stderr expected, got: $err"
+contains "motion file contacts" "$(tail -c 400 "$tmp/one.motion.json")" '"link_obstacle_contact_frames": 0'
+# A post put beside the corridor's first transfer after planning: the left hand passes it.
+sed 's/"obstacles": \[/"obstacles": [{"name": "post", "box": {"center": [1.9, 2.3], "size": [0.04, 0.04], "height": 1.5}}, /' tests/data/corridor.json >"$tmp/post.json"
+expect 1 "motion refusing link contacts" -- "$pivot" motion "$tmp/post.json" tests/data/corridor_plan.json --out "$tmp/strict.motion.json"
+contains "refused motion names the link" "$out" " touches post"
 [ ! -e "$tmp/strict.motion.json" ] || fail "a refused motion wrote a file"
+expect 0 "motion allowing link contacts" -- "$pivot" motion "$tmp/post.json" tests/data/corridor_plan.json --allow-contacts --out "$tmp/allowed.motion.json"
+contains "motion warns of link contacts" "$err" "warning: links touch obstacles in "
 expect 0 "motion again" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c1.json" --no-timings
 expect 0 "motion once more" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c2.json" --no-timings
 cmp -s "$tmp/c1.json" "$tmp/c2.json" || fail "same plan, different motion files"

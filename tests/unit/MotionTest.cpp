@@ -513,8 +513,11 @@ TEST(Motion, CheckerCountsLinksTouchingAnObstacleAndCanRefuseThem) {
   post.shape = BoxObstacle{shoulder.x(), shoulder.y(), 0.02, 0.02, 0.0, 2.0};
   c.scene.obstacles.push_back(post);
   const CollisionWorld world(c.scene);
-  const MotionCheckReport counted = checkMotion(c.scene, world, model, r.motion);
+  MotionCheckSettings measured;
+  measured.link_contacts_fail = false;
+  const MotionCheckReport counted = checkMotion(c.scene, world, model, r.motion, measured);
   EXPECT_TRUE(counted.ok) << counted.message;
+  EXPECT_EQ(before.obstacle_contacts.frames, 0);
   EXPECT_GT(counted.obstacle_contacts.frames, before.obstacle_contacts.frames);
   EXPECT_NE(counted.obstacle_contacts.first.find("touches post"), std::string::npos)
       << counted.obstacle_contacts.first;
@@ -525,9 +528,8 @@ TEST(Motion, CheckerCountsLinksTouchingAnObstacleAndCanRefuseThem) {
   Scene without = c.scene;
   without.obstacles.pop_back();
   EXPECT_FALSE(linksInContact(without, CollisionWorld(without), model, r.motion, at)[arm]);
-  MotionCheckSettings strict;
-  strict.link_contacts_fail = true;
-  const MotionCheckReport refused = checkMotion(c.scene, world, model, r.motion, strict);
+  // By default such a motion is refused.
+  const MotionCheckReport refused = checkMotion(c.scene, world, model, r.motion);
   EXPECT_FALSE(refused.ok);
   EXPECT_NE(refused.message.find("touches"), std::string::npos) << refused.message;
 }

@@ -193,7 +193,7 @@ TEST(WalkRoadmap, WalksRoundTheBox) {
 }
 
 TEST(WalkRoadmap, SameSeedSameRoadmapAndWalk) {
-  const Pose2 object{3.72, 1.5, 0.0};
+  const Pose2 object{2.5, 1.5, 0.0};
   const auto walkLength = [&](const Walker& w) {
     const std::optional<PlanarPath> path =
         w.roadmap->query(robotPoseForGrasp(w.scene, object, 2),
