@@ -33,13 +33,11 @@ namespace {
 // out from it (the palm's pad, the wrist and the gripper).
 constexpr double kHandDepth = 0.12;
 constexpr double kHandWidth = 0.10;
-// HRP-2's knees while it walks: up to 0.10 m ahead of its footprint, over 0.32 m across, below
+// HRP-2's knees while it walks: up to 0.08 m ahead of its footprint, over 0.32 m across, below
 // 0.6 m.
-constexpr double kKneeDepth = 0.10;
+constexpr double kKneeDepth = 0.08;
 constexpr double kKneeWidth = 0.32;
 constexpr double kKneeHeight = 0.6;
-// How far HRP-2's pelvis and shoulders sway to each side of its path while it walks, m.
-constexpr double kWalkingSway = 0.03;
 
 PrismPart boxPart(const Scene& scene) {
   return {{0.0, 0.0, 0.0}, scene.object_sx, scene.object_sy, scene.object_sz};
@@ -86,10 +84,10 @@ Assembly holdingRobotAssembly(const Scene& scene, int grasp) {
 
 Assembly walkingAssembly(const Scene& scene) {
   const Rect r = walkingFootprint(scene.robot);
-  // The knees, bent forward of the footprint while walking, and the sway to each side.
+  // The knees, bent forward of the footprint while walking.
   const PrismPart knees{compose(r.center, {r.sx / 2.0 + kKneeDepth / 2.0, 0.0, 0.0}), kKneeDepth,
                         kKneeWidth, kKneeHeight};
-  return makeAssembly({{r.center, r.sx, r.sy + 2.0 * kWalkingSway, scene.robot.height}, knees});
+  return makeAssembly({{r.center, r.sx, r.sy, scene.robot.height}, knees});
 }
 
 PrismPart objectPrismAt(const Scene& scene, const Pose2& object) {

@@ -37,9 +37,10 @@ struct FootstepSettings {
   /// Time for the ZMP to move back between the feet after the last step of a series, s.
   double settle_s = 0.4;
   /// On one foot the reference ZMP stands this far from the sole's centre towards the other
-  /// foot, m: the pelvis then sways less from side to side (its shoulders stay inside the
-  /// walking footprint), and the ZMP stays 0.039 m inside the 0.138 m sole.
-  double zmp_inward = 0.03;
+  /// foot, m: the pelvis then sways so little from side to side that the shoulders (0.60 m
+  /// across) stay inside a 0.62 m walking footprint, and the ZMP stays 0.019 m inside the
+  /// 0.138 m sole.
+  double zmp_inward = 0.05;
   /// Highest lift of the swing foot, m.
   double swing_height = 0.04;
 };

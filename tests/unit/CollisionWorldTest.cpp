@@ -57,8 +57,8 @@ TEST(CollisionWorld, HoldingVolumeIsStretchedFootprint) {
   const Assembly walker = walkingAssembly(scene);
   const Pose2 robotPose = robotPoseForGrasp(scene, {7.0, 5.0, 0.0}, 2);
   const PrismPart standing = objectPrismAt(scene, {7.0, 5.0, 0.0});
-  // Walking, the knees stand 0.10 ahead of the footprint, so 0.05 from the box.
-  EXPECT_NEAR(world.distance(walker, robotPose, &standing), 0.05, 1e-6);
+  // Walking, the knees stand 0.08 ahead of the footprint, so 0.07 from the box.
+  EXPECT_NEAR(world.distance(walker, robotPose, &standing), 0.07, 1e-6);
   EXPECT_LE(world.distance(robot, {7.0, 5.0, 0.0}, &standing), 1e-9);
   // The hands stand 0.10 beside the 0.5 m box's side faces, 0.12 along them from the grasped
   // face (x = 4.75 for the box at x = 5): wider than the robot's 0.62 m footprint.
