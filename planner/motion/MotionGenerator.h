@@ -58,8 +58,8 @@ struct MotionSettings {
   double chest_yaw_cost = 1000.0;
   double chest_pitch_cost = 10.0;
   /// While the hands are at the box, each elbow's axis stays this far out from the chest's
-  /// mid-plane, m: HRP-2's chest is 0.32 m wide and its elbow 0.048 m in radius, and the pelvis
-  /// sways 5 cm under the chest with every step.
+  /// mid-plane, m: HRP-2's chest is 0.32 m wide and its elbow 0.048 m in radius, and the box
+  /// moves sideways against the chest as the pelvis sways with every step.
   double elbow_clearance = 0.25;
   /// While the hands are at the box, each wrist's axis stays this far outside the box's side
   /// face, m: the forearm is 0.04 m in radius, and the palm's tilt within the IK's palm cone

@@ -71,8 +71,8 @@ struct WholeBodyTargets {
   /// Where each palm's normal should point (priority 5), with the hands.
   std::array<std::optional<Eigen::Vector3d>, 2> palm_normals;
   /// Links kept clear of other links or of planes in the world (priority 5, shared with the
-  /// orientations: a least-squares compromise where they conflict): the elbows of the chest,
-  /// the wrists of the box.
+  /// orientations: a least-squares compromise where they conflict): the elbows off the chest,
+  /// the wrists and knees off the box.
   std::vector<LinkClearance> clearances;
   /// The waist upright with this heading (priority 5).
   double waist_yaw = 0.0;

@@ -270,29 +270,33 @@ void expectBoxAndFeetClear(const Generated& gen) {
   EXPECT_EQ(footHits, 0);
 }
 
-void expectLinksClearOfTheBoxAndEachOther(const Generated& gen) {
+void expectLinksClearOfObstaclesTheBoxAndEachOther(const Generated& gen) {
   ASSERT_TRUE(gen.result.ok) << gen.result.message;
   const Motion& m = gen.result.motion;
+  const CollisionWorld world(gen.scene);
   const RobotBody body = hrp2Body(hrp2());
   const Links l = links();
   const std::vector<bool> holding = wristsOn(hrp2(), body, {l.hands[0], l.hands[1]});
   Solid box;
   box.size = {gen.scene.object_sx, gen.scene.object_sy, gen.scene.object_sz};
   std::vector<Eigen::Isometry3d> poses;
-  int boxContacts = 0, selfContacts = 0;
+  int obstacleContacts = 0, boxContacts = 0, selfContacts = 0;
   std::string first;
   for (std::size_t i = 0; i < m.frames.size(); i += 3) {
     const MotionFrame& f = m.frames[i];
     forwardKinematics(hrp2(), f.base, f.q, poses);
     box.pose = f.object;
-    const std::optional<BodyContact> inBox = body.solidContact(box, "box", poses, holding);
-    const std::optional<BodyContact> self = body.selfContact(poses);
-    boxContacts += inBox.has_value();
-    selfContacts += self.has_value();
-    if (first.empty() && (inBox || self))
-      first = "t = " + std::to_string(f.t) + ": " + (inBox ? inBox->link : self->link) + " - " +
-              (inBox ? inBox->other : self->other);
+    for (const auto& [contact, count] :
+         {std::pair{body.obstacleContact(world, poses), &obstacleContacts},
+          {body.solidContact(box, "box", poses, holding), &boxContacts},
+          {body.selfContact(poses), &selfContacts}}) {
+      if (!contact) continue;
+      ++*count;
+      if (first.empty())
+        first = "t = " + std::to_string(f.t) + ": " + contact->link + " - " + contact->other;
+    }
   }
+  EXPECT_EQ(obstacleContacts, 0) << first;
   EXPECT_EQ(boxContacts, 0) << first;
   EXPECT_EQ(selfContacts, 0) << first;
 }
@@ -312,7 +316,7 @@ TEST_P(PlannedMotion, PassesEveryCheckRecomputedFromItsFrames) {
       {"joints", expectJointsWithinLimitsAndSpeeds},
       {"ZMP", expectZmpInsideTheSupportPolygon},
       {"collisions", expectBoxAndFeetClear},
-      {"links", expectLinksClearOfTheBoxAndEachOther}};
+      {"links", expectLinksClearOfObstaclesTheBoxAndEachOther}};
   for (const auto& [what, check] : checks) {
     SCOPED_TRACE(what);
     check(gen);
