@@ -201,7 +201,10 @@ void GuiApp::startMotion() {
                                 [scene = state_.scene, plan = *state_.plan, model = *robot_]() {
                                   try {
                                     const CollisionWorld world(scene);
-                                    return generateMotion(scene, plan, model, world);
+                                    // Shown with its touching links in red, not refused.
+                                    MotionSettings settings;
+                                    settings.checks.link_contacts_fail = false;
+                                    return generateMotion(scene, plan, model, world, settings);
                                   } catch (const std::exception& e) {
                                     MotionResult r;
                                     r.message = e.what();
