@@ -298,6 +298,24 @@ Eigen::Vector2d zmpAt(const Interval& in, double t, const FootstepSettings& fs) 
   return in.zmp0 + smoothStep(tau / fs.settle_s) * (mid - in.zmp0);
 }
 
+// The CoM's height: the walking one with the hands free, the holding one with the hands at the
+// box, changing while the hands reach and leave (the robot stands then).
+double comHeight(const Interval& in, double tau, const MotionSettings& s) {
+  const double walking = s.walking_com_height, holding = s.zmp.com_height;
+  const double u = smoothStep(std::clamp(tau / (in.t1 - in.t0), 0.0, 1.0));
+  switch (in.hands) {
+    case Hands::Free:
+      return walking;
+    case Hands::Reach:
+      return walking + u * (holding - walking);
+    case Hands::Hold:
+      return holding;
+    case Hands::Leave:
+      return holding + u * (walking - holding);
+  }
+  return holding;
+}
+
 }  // namespace
 
 HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings) {
@@ -352,6 +370,9 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   const double period = settings.zmp.period;
   const int periods = static_cast<int>(std::ceil(duration / period)) + 2;
   std::vector<Eigen::Vector2d> reference(static_cast<std::size_t>(periods));
+  // The cart-table model of the walking height while the hands are free, of the holding one
+  // while they are at the box: it changes where the robot stands, reaching or leaving.
+  std::vector<int> heightModel(static_cast<std::size_t>(periods));
   {
     std::size_t k = 0;
     for (int i = 0; i < periods; ++i) {
@@ -359,10 +380,14 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       while (k + 1 < intervals.size() && t >= intervals[k].t1) ++k;
       reference[static_cast<std::size_t>(i)] =
           zmpAt(intervals[k], std::min(t, intervals[k].t1), fs);
+      heightModel[static_cast<std::size_t>(i)] = intervals[k].hands == Hands::Free ? 1 : 0;
     }
   }
-  const ZmpPreviewController preview(settings.zmp);
-  const ZmpTrack track = preview.track(reference, intervals.front().zmp0);
+  ZmpPreviewSettings walkingZmp = settings.zmp;
+  walkingZmp.com_height = settings.walking_com_height;
+  const ZmpPreviewController holdingPreview(settings.zmp), walkingPreview(walkingZmp);
+  const ZmpTrack track = trackWithHeights({&holdingPreview, &walkingPreview}, heightModel,
+                                          reference, intervals.front().zmp0);
 
   // 3. Every frame by the prioritized IK, warm-started from the frame before.
   const Eigen::VectorXd halfSitting = halfSittingPose(model);
@@ -456,7 +481,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
     const Eigen::Vector2d c = track.com[k].head<2>() + track.velocity[k] * d +
                               track.acceleration[k] * (d * d / 2.0) +
                               track.jerk[k] * (d * d * d / 6.0);
-    targets.com = Eigen::Vector3d(c.x(), c.y(), settings.zmp.com_height);
+    targets.com = Eigen::Vector3d(c.x(), c.y(), comHeight(in, tau, settings));
 
     // Box and hands.
     const BoxState& b = in.box;

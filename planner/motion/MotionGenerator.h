@@ -26,9 +26,14 @@ struct MotionSettings {
   double dt = 0.01;
   PivotingSettings pivoting;
   FootstepSettings footsteps;
-  /// The cart-table model: a CoM height of 0.74 m lets HRP-2 bend its chest to reach the box
-  /// with its knees still bent (at the 0.81 m of straight walking they would straighten).
+  /// The cart-table model while the hands are at the box: a CoM height of 0.74 m lets HRP-2
+  /// bend its chest to reach the box with its knees still bent (at 0.77 m a hand falls short).
   ZmpPreviewSettings zmp{.period = 0.005, .com_height = 0.74};
+  /// The CoM height while the hands are free, m (the same period, weights and preview), near
+  /// the 0.81 m of HRP-2's walking: at 0.81 m the legs of this model straighten on some stances
+  /// as the robot rises from the box. The height changes while the robot stands and its hands
+  /// reach the box or leave it.
+  double walking_com_height = 0.80;
   WholeBodyIkSettings ik;
   MotionCheckSettings checks;
   /// Time of a pivot of pivoting.max_angle, s; smaller pivots take proportionally less.

@@ -76,9 +76,16 @@ ZmpPreviewController::ZmpPreviewController(const ZmpPreviewSettings& settings)
 
 ZmpTrack ZmpPreviewController::track(const std::vector<Eigen::Vector2d>& zmpReference,
                                      const Eigen::Vector2d& initialCom) const {
+  return trackWithHeights({this}, {0}, zmpReference, initialCom);
+}
+
+ZmpTrack trackWithHeights(const std::vector<const ZmpPreviewController*>& controllers,
+                          const std::vector<int>& which,
+                          const std::vector<Eigen::Vector2d>& zmpReference,
+                          const Eigen::Vector2d& initialCom) {
   ZmpTrack out;
   const std::size_t steps = zmpReference.size();
-  if (steps == 0) return out;
+  if (steps == 0 || controllers.empty() || which.empty()) return out;
   out.com.reserve(steps);
   out.velocity.reserve(steps);
   out.acceleration.reserve(steps);
@@ -89,20 +96,40 @@ ZmpTrack ZmpPreviewController::track(const std::vector<Eigen::Vector2d>& zmpRefe
   const Eigen::RowVector2d origin = initialCom.transpose();
   Eigen::Matrix<double, 3, 2> x = Eigen::Matrix<double, 3, 2>::Zero();
   Eigen::RowVector2d errorSum = Eigen::RowVector2d::Zero();
-  const std::size_t n = gains_.gp.size();
+  auto controllerAt = [&](std::size_t k) -> const ZmpPreviewController& {
+    return *controllers[static_cast<std::size_t>(which[std::min(k, which.size() - 1)])];
+  };
+  auto previewTerm = [&](const ZmpPreviewGains& gains, std::size_t k) {
+    Eigen::RowVector2d preview = Eigen::RowVector2d::Zero();
+    for (std::size_t j = 1; j <= gains.gp.size(); ++j)
+      preview += gains.gp[j - 1] * (zmpReference[std::min(k + j, steps - 1)].transpose() - origin);
+    return preview;
+  };
   for (std::size_t k = 0; k < steps; ++k) {
-    const Eigen::RowVector2d p = model_.c * x;
-    out.com.emplace_back(x(0, 0) + origin(0), x(0, 1) + origin(1), settings_.com_height);
+    const ZmpPreviewController& c = controllerAt(k);
+    const ZmpPreviewGains& gains = c.gains();
+    const Eigen::RowVector2d p = c.model().c * x;
+    out.com.emplace_back(x(0, 0) + origin(0), x(0, 1) + origin(1), c.settings().com_height);
     out.velocity.emplace_back(x(1, 0), x(1, 1));
     out.acceleration.emplace_back(x(2, 0), x(2, 1));
     out.zmp.emplace_back(p(0) + origin(0), p(1) + origin(1));
-    errorSum += p - (zmpReference[k].transpose() - origin);
-    Eigen::RowVector2d preview = Eigen::RowVector2d::Zero();
-    for (std::size_t j = 1; j <= n; ++j)
-      preview += gains_.gp[j - 1] * (zmpReference[std::min(k + j, steps - 1)].transpose() - origin);
-    const Eigen::RowVector2d u = -gains_.gi * errorSum - gains_.gx * x - preview;
+    const Eigen::RowVector2d target = zmpReference[k].transpose() - origin;
+    const Eigen::RowVector2d preview = previewTerm(gains, k);
+    if (k > 0 && &c != &controllerAt(k - 1)) {
+      // Bumpless change: the integral of the error that makes the new law give the jerk the
+      // old one would have, so the CoM does not jolt (the integral holds what a law's gains
+      // need to stand still away from its origin, which differs from one law to the other).
+      const ZmpPreviewController& before = controllerAt(k - 1);
+      const ZmpPreviewGains& old = before.gains();
+      const Eigen::RowVector2d jerk =
+          -old.gi * (errorSum + before.model().c * x - target) - old.gx * x - previewTerm(old, k);
+      errorSum = -(jerk + gains.gx * x + preview) / gains.gi;
+    } else {
+      errorSum += p - target;
+    }
+    const Eigen::RowVector2d u = -gains.gi * errorSum - gains.gx * x - preview;
     out.jerk.emplace_back(u(0), u(1));
-    x = model_.a * x + model_.b * u;
+    x = c.model().a * x + c.model().b * u;
   }
   return out;
 }

@@ -64,12 +64,23 @@ class ZmpPreviewController {
   /// with a jerk of 283 m/s^3.
   ZmpTrack track(const std::vector<Eigen::Vector2d>& zmpReference,
                  const Eigen::Vector2d& initialCom) const;
+  /// The cart-table matrices it controls.
+  const CartTable& model() const { return model_; }
 
  private:
   ZmpPreviewSettings settings_;
   CartTable model_;
   ZmpPreviewGains gains_;
 };
+
+/// As ZmpPreviewController::track, with the CoM height changing: period k is controlled by
+/// controllers[which[k]] (same period, weights and preview, other heights; `which` padded with
+/// its last value). The state carries over where the controller changes, so change it where
+/// the CoM is at rest: the ZMP there jumps by the change of z_c / g times the acceleration.
+ZmpTrack trackWithHeights(const std::vector<const ZmpPreviewController*>& controllers,
+                          const std::vector<int>& which,
+                          const std::vector<Eigen::Vector2d>& zmpReference,
+                          const Eigen::Vector2d& initialCom);
 
 /// The cart-table ZMP p = c - (z / g) c'' of any CoM trajectory sampled every `dt`, with c''
 /// from central differences (the nearest central stencil at both ends) and z each sample's

@@ -118,6 +118,35 @@ TEST(ZmpPreviewControl, SameMotionAnywhereOnTheFloor) {
   }
 }
 
+TEST(ZmpPreviewControl, HeightChangesAtRestWithoutAJolt) {
+  // Three steps at 0.74 m, 0.6 m from where the robot started; standing still there, the model
+  // changes to 0.80 m.
+  ZmpPreviewSettings high;
+  high.com_height = 0.80;
+  ZmpPreviewSettings low = high;
+  low.com_height = 0.74;
+  const ZmpPreviewController lowLaw(low), highLaw(high);
+  std::vector<Eigen::Vector2d> ref;
+  for (const Eigen::Vector2d& p : footsteps(3)) ref.push_back(p + Eigen::Vector2d(5.0, 3.0));
+  const std::size_t change = ref.size() + 400;
+  ref.resize(change + 400, ref.back());
+  std::vector<int> which(ref.size(), 1);
+  std::fill(which.begin(), which.begin() + static_cast<std::ptrdiff_t>(change), 0);
+  const ZmpTrack t = trackWithHeights({&lowLaw, &highLaw}, which, ref, Eigen::Vector2d(5.0, 3.0));
+  ASSERT_EQ(t.com.size(), ref.size());
+  const Eigen::Vector2d end = ref.back();
+  for (std::size_t k = change - 20; k < ref.size(); ++k) {
+    EXPECT_NEAR(t.com[k].z(), k < change ? 0.74 : 0.80, 1e-12) << k;
+    EXPECT_LT((t.com[k].head<2>() - end).norm(), 1e-4) << k;
+    EXPECT_LT((t.zmp[k] - end).norm(), 1e-4) << k;
+    EXPECT_LT(t.jerk[k].norm(), 1e-2) << k;
+  }
+  // One law throughout is track().
+  const ZmpTrack alone = highLaw.track(ref, Eigen::Vector2d(5.0, 3.0));
+  const ZmpTrack same = trackWithHeights({&highLaw}, {0}, ref, Eigen::Vector2d(5.0, 3.0));
+  for (std::size_t k = 0; k < ref.size(); ++k) EXPECT_EQ(same.com[k], alone.com[k]) << k;
+}
+
 TEST(ZmpPreviewControl, StepOfTheReferenceIsAnticipatedAndSettles) {
   const ZmpPreviewController c;
   const double stepAt = 2.0;
