@@ -75,8 +75,10 @@ class ZmpPreviewController {
 
 /// As ZmpPreviewController::track, with the CoM height changing: period k is controlled by
 /// controllers[which[k]] (same period, weights and preview, other heights; `which` padded with
-/// its last value). The state carries over where the controller changes, so change it where
-/// the CoM is at rest: the ZMP there jumps by the change of z_c / g times the acceleration.
+/// its last value). Where the controller changes the state carries over and the integral of
+/// the ZMP error is set so that the new law gives the jerk the old one would (a bumpless
+/// change); change it where the CoM is at rest: the model's ZMP there jumps by the change of
+/// z_c / g times the CoM's acceleration.
 ZmpTrack trackWithHeights(const std::vector<const ZmpPreviewController*>& controllers,
                           const std::vector<int>& which,
                           const std::vector<Eigen::Vector2d>& zmpReference,
