@@ -103,8 +103,6 @@ int runDemo(const DemoArgs& args) {
   std::cout << "motion: " << sum.duration_s << " s, " << sum.pivots << " pivots, " << sum.steps
             << " steps, made in " << sum.generation_time_s << " s ("
             << (out / "motion.json").string() << ")\n";
-  if (const std::string contacts = describeLinkContacts(sum); !contacts.empty())
-    std::cerr << "warning: " << contacts << " (measured, not refused: docs/planner.md)\n";
 
   // Contact sheet: start, the first two regrasps, goal.
   std::vector<std::pair<double, std::string>> moments = {{0.0, "start"}};

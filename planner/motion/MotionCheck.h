@@ -72,8 +72,8 @@ struct MotionCheckReport {
 /// set flat about its supporting edge, and the soles are clear of the obstacles (the soles also
 /// of the box). The box is checked at every frame where it moved more than a millimetre, the
 /// soles where they moved. At every frame it also measures, in 3D, the links' collision shapes
-/// touching the obstacles, the box and each other (RobotBody); those fail the motion only with
-/// link_contacts_fail. `model` must be HRP-2-like (halfSittingPose).
+/// touching the obstacles, the box and each other (RobotBody); those fail the motion when
+/// link_contacts_fail (the default). `model` must be HRP-2-like (halfSittingPose).
 MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
                               const RobotModel& model, const Motion& motion,
                               const MotionCheckSettings& settings = {});

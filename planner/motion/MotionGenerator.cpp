@@ -437,18 +437,12 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   std::size_t startedInterval = static_cast<std::size_t>(-1);
   WholeBodyTargets targets;
   targets.posture = halfSitting;
-  // The elbows of the chest, while the hands are at the box (left: +y, right: -y).
-  std::array<std::optional<LinkClearance>, 2> elbowClearance;
+  // Kept clear while the hands are at the box: the elbows of the chest, the knees and wrists of
+  // the box.
   const int chest = model.linkIndex("CHEST_LINK1");
+  const std::array<int, 2> elbows = {model.linkIndex("LARM_LINK3"), model.linkIndex("RARM_LINK3")};
   const std::array<int, 2> wrists = {model.linkIndex("LARM_LINK5"), model.linkIndex("RARM_LINK5")};
   const std::array<int, 2> knees = {model.linkIndex("LLEG_LINK3"), model.linkIndex("RLEG_LINK3")};
-  for (int h = 0; h < 2; ++h) {
-    const int elbow = model.linkIndex(h == 0 ? "LARM_LINK3" : "RARM_LINK3");
-    if (chest >= 0 && elbow >= 0)
-      elbowClearance[static_cast<std::size_t>(h)] =
-          LinkClearance{elbow, chest, Eigen::Vector3d::Zero(),
-                        Eigen::Vector3d(0.0, h == 0 ? 1.0 : -1.0, 0.0), settings.elbow_clearance};
-  }
   for (int i = 0; i < frameCount; ++i) {
     const double t = i * settings.dt;
     while (cursor + 1 < intervals.size() && t >= intervals[cursor].t1) ++cursor;
@@ -507,8 +501,11 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
         if (i > 0) hand = base * restInWaist[static_cast<std::size_t>(h)];
         continue;
       }
-      if (elbowClearance[static_cast<std::size_t>(h)])
-        targets.clearances.push_back(*elbowClearance[static_cast<std::size_t>(h)]);
+      // The elbow out from the chest's mid-plane (left: +y, right: -y).
+      if (chest >= 0 && elbows[static_cast<std::size_t>(h)] >= 0)
+        targets.clearances.push_back(LinkClearance{
+            elbows[static_cast<std::size_t>(h)], chest, Eigen::Vector3d::Zero(),
+            Eigen::Vector3d(0.0, h == 0 ? 1.0 : -1.0, 0.0), settings.elbow_clearance});
       const HandContacts& hc = contacts[static_cast<std::size_t>(in.contacts)];
       const Eigen::Vector3d point = object * hc.points[static_cast<std::size_t>(h)];
       const Eigen::Vector3d inward = object.linear() * hc.normals[static_cast<std::size_t>(h)];
