@@ -43,4 +43,43 @@ void printSceneSummary(const LoadedScene& loaded, std::ostream& out) {
   out << buf;
 }
 
+void printFootprints(const LoadedScene& loaded, bool vertices, std::ostream& out) {
+  const Scene& s = loaded.scene;
+  const HeightBand band = planningBand(s);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "footprints (what planning sees: geometry from %.3f m to %.2f m, projected)\n",
+                band.floor, band.top);
+  out << buf;
+  const auto ring = [&](const char* what, const std::vector<Point2>& points) {
+    out << "      " << what;
+    for (const Point2& p : points) {
+      std::snprintf(buf, sizeof buf, " (%.6f, %.6f)", p[0], p[1]);
+      out << buf;
+    }
+    out << "\n";
+  };
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const Footprint& f = loaded.world.footprints()[i];
+    std::size_t holes = 0;
+    for (const FootprintPolygon& p : f.polygons) holes += p.holes.size();
+    std::snprintf(buf, sizeof buf, "  %-16s %zu polygons, %zu holes, %zu lines, %zu vertices",
+                  ("'" + s.obstacles[i].name + "'").c_str(), f.polygons.size(), holes,
+                  f.lines.size(), f.vertexCount());
+    out << buf;
+    if (f.triangles > 0) {
+      std::snprintf(buf, sizeof buf, "; %zu triangles, %zu floor, %zu above", f.triangles,
+                    f.floorTriangles, f.aboveTriangles);
+      out << buf;
+    }
+    out << (f.empty() ? " (empty: ignored)\n" : "\n");
+    if (!vertices) continue;
+    for (const FootprintPolygon& p : f.polygons) {
+      ring("outline", p.outer);
+      for (const auto& h : p.holes) ring("hole   ", h);
+    }
+    for (const auto& l : f.lines) ring("line   ", l);
+  }
+}
+
 }  // namespace pivot::app

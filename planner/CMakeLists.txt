@@ -13,6 +13,8 @@ add_library(pivot_planner
   trace/TraceReplay.cpp
   collision/Assembly.cpp
   collision/MeshLoader.cpp
+  collision/Footprint.cpp
+  collision/FootprintIndex.cpp
   collision/RectDistance.cpp
   collision/CollisionWorld.cpp
   collision/Solid.cpp
@@ -23,6 +25,7 @@ add_library(pivot_planner
   plan/PlanPlayback.cpp
   regrasp/ConfigurationSampler.cpp
   regrasp/WalkRoadmap.cpp
+  regrasp/PassageGaps.cpp
   regrasp/VisibilityPrm.cpp
   regrasp/MultiplexedRoadmaps.cpp
   regrasp/PlanExtraction.cpp
@@ -49,4 +52,8 @@ target_link_libraries(pivot_planner
 # URDF reading for the robot model; urdfdom brings TinyXML, also used there for the XML checks.
 # Neither appears in our headers.
 find_package(urdfdom REQUIRED)
+# Clipper (polyclipping, Debian's libpolyclipping-dev) unions the projected triangles of mesh
+# obstacles into footprints; see docs/planner.md for why this library.
+find_library(PIVOT_POLYCLIPPING_LIBRARY polyclipping REQUIRED)
+target_link_libraries(pivot_planner PRIVATE ${PIVOT_POLYCLIPPING_LIBRARY})
 target_link_libraries(pivot_planner PRIVATE urdfdom::urdfdom_model)

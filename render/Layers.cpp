@@ -5,9 +5,10 @@
 namespace pivot::render {
 namespace {
 
-constexpr Layer kAll[] = {Layer::Grid,   Layer::Obstacles, Layer::Boxes,  Layer::Object,
-                          Layer::Grasps, Layer::Regrasp,   Layer::Walk,   Layer::Diffusion,
-                          Layer::Plan,   Layer::Robot,     Layer::Legend, Layer::Contacts};
+constexpr Layer kAll[] = {Layer::Grid,      Layer::Obstacles, Layer::Boxes,  Layer::Object,
+                          Layer::Grasps,    Layer::Regrasp,   Layer::Walk,   Layer::Diffusion,
+                          Layer::Plan,      Layer::Robot,     Layer::Legend, Layer::Contacts,
+                          Layer::Footprints};
 
 }  // namespace
 
@@ -20,6 +21,7 @@ LayerSet LayerSet::all() {
 LayerSet LayerSet::defaults() {
   LayerSet s = all();
   s.set(Layer::Walk, false);
+  s.set(Layer::Footprints, false);
   return s;
 }
 
@@ -70,6 +72,8 @@ const char* layerName(Layer l) {
       return "legend";
     case Layer::Contacts:
       return "contacts";
+    case Layer::Footprints:
+      return "footprints";
   }
   return "?";
 }

@@ -22,6 +22,7 @@ enum class Layer : std::uint32_t {
   Robot = 1u << 9,      ///< the robot model (or its footprint at the playback time)
   Legend = 1u << 10,    ///< what each colour and marker means
   Contacts = 1u << 11,  ///< a motion's links that touch an obstacle, the box or each other, in red
+  Footprints = 1u << 12,  ///< each obstacle's footprint: the outlines planning sees
 };
 
 /// A set of layers, plus which grasps' roadmaps to show (bit g for grasp g; grasps past 63
@@ -30,7 +31,8 @@ struct LayerSet {
   std::uint32_t bits = 0;
   std::uint64_t grasps = ~std::uint64_t{0};
 
-  /// Everything but the walking roadmap, which is the same at every step and hides the rest.
+  /// Everything but the walking roadmap, which is the same at every step and hides the rest,
+  /// and the obstacles' footprints, which outline what the obstacles already show.
   static LayerSet defaults();
   static LayerSet all();
 
@@ -42,7 +44,7 @@ struct LayerSet {
 };
 
 /// The layer's name in `--layers`: grid, obstacles, boxes, object, grasps, regrasp, walk,
-/// diffusion, plan, robot, legend, contacts.
+/// diffusion, plan, robot, legend, contacts, footprints.
 const char* layerName(Layer l);
 
 /// Parses "object,grasps,plan" (names as layerName gives them, or "all" / "none", comma

@@ -28,14 +28,15 @@ inline constexpr Rgba kObstacle{0.33f, 0.37f, 0.44f, 1.0f};  // boxes and meshes
 inline constexpr Rgba kStartBox{0.91f, 0.47f, 0.10f, 1.0f};
 inline constexpr Rgba kGoalBox{0.91f, 0.47f, 0.10f, 0.30f};  // a ghost of the start colour
 inline constexpr Rgba kGoalOutline{0.80f, 0.38f, 0.05f, 1.0f};
-inline constexpr Rgba kTransferTrail{0.09f, 0.40f, 0.85f, 1.0f};  // the box's centre, held
-inline constexpr Rgba kTransitTrail{0.62f, 0.22f, 0.72f, 1.0f};   // the robot walking alone
-inline constexpr Rgba kFootprint{0.20f, 0.55f, 0.55f, 0.85f};     // robot footprint outlines
-inline constexpr Rgba kRegrasp{0.86f, 0.11f, 0.17f, 1.0f};        // where a transit begins
-inline constexpr Rgba kRegraspRing{1.0f, 1.0f, 1.0f, 1.0f};       // sets it off from the trails
-inline constexpr Rgba kSupportEdge{0.55f, 0.10f, 0.05f, 1.0f};    // the box's supporting edge
-inline constexpr Rgba kRobot{0.80f, 0.82f, 0.86f, 1.0f};          // links without a material
-inline constexpr Rgba kContact{0.90f, 0.10f, 0.10f, 1.0f};        // links touching something
+inline constexpr Rgba kTransferTrail{0.09f, 0.40f, 0.85f, 1.0f};     // the box's centre, held
+inline constexpr Rgba kTransitTrail{0.62f, 0.22f, 0.72f, 1.0f};      // the robot walking alone
+inline constexpr Rgba kFootprint{0.20f, 0.55f, 0.55f, 0.85f};        // robot footprint outlines
+inline constexpr Rgba kRegrasp{0.86f, 0.11f, 0.17f, 1.0f};           // where a transit begins
+inline constexpr Rgba kRegraspRing{1.0f, 1.0f, 1.0f, 1.0f};          // sets it off from the trails
+inline constexpr Rgba kSupportEdge{0.55f, 0.10f, 0.05f, 1.0f};       // the box's supporting edge
+inline constexpr Rgba kRobot{0.80f, 0.82f, 0.86f, 1.0f};             // links without a material
+inline constexpr Rgba kContact{0.90f, 0.10f, 0.10f, 1.0f};           // links touching something
+inline constexpr Rgba kFootprintOutline{0.10f, 0.80f, 0.25f, 1.0f};  // what planning sees
 
 // Roadmaps: the object roadmap in greys and black, each grasp in a hue of its own, the regrasp
 // roadmap in red like the regrasp points, diffusion in magenta.

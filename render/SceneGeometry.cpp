@@ -1,5 +1,6 @@
 #include "SceneGeometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "collision/MeshLoader.h"
@@ -12,6 +13,7 @@ constexpr double kFootprintSpacing = 0.5;  // meters of robot travel between foo
 // Widths in pixels: thin enough to keep the picture light, thick enough to survive downscaling.
 constexpr double kGridPx = 1.0;
 constexpr double kOutlinePx = 2.0;
+constexpr double kFootprintOutlinePx = 2.0;
 constexpr double kTrailPx = 2.5;
 constexpr double kFootprintPx = 1.25;
 constexpr double kSupportEdgePx = 3.0;
@@ -31,14 +33,23 @@ Eigen::Isometry3d placed(const Pose2& p, double z) {
   return t;
 }
 
-void addMesh(const TriangleMesh& mesh, const MeshObstacle& m, DrawList& out) {
+// Draws the mesh but its floor (what lies at or below the floor tolerance, such as a room's
+// floor slab: the floor is drawn already, and a slab over it would hide the markings on it);
+// returns its top's height.
+double addMesh(const TriangleMesh& mesh, const MeshObstacle& m, DrawList& out) {
   const Eigen::Isometry3d pose = placed(m.pose, 0.0);
   auto vertex = [&](int i) {
     const auto& v = mesh.vertices[static_cast<std::size_t>(i)];
     return pose * (m.scale * Eigen::Vector3d(v[0], v[1], v[2]));
   };
-  for (const auto& t : mesh.triangles)
-    out.litTriangle(vertex(t[0]), vertex(t[1]), vertex(t[2]), palette::kObstacle);
+  double top = 0.0;
+  for (const auto& v : mesh.vertices) top = std::max(top, m.scale * v[2]);
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = vertex(t[0]), b = vertex(t[1]), c = vertex(t[2]);
+    if (std::max({a.z(), b.z(), c.z()}) <= kFloorTolerance) continue;
+    out.litTriangle(a, b, c, palette::kObstacle);
+  }
+  return top;
 }
 
 // The supporting edge of grasp g with the box at `object`: along the grasped face, at the floor.
@@ -55,7 +66,7 @@ void addSupportEdge(const Scene& scene, const Pose2& object, int grasp, double w
 }  // namespace
 
 Status buildRoom(const Scene& scene, const CameraView& camera, const LayerSet& layers,
-                 DrawList& out) {
+                 DrawList& out, const std::vector<Footprint>* footprints) {
   const double px = camera.metersPerPixel;
   const Bounds& b = scene.bounds;
   const double bw = b.xmax - b.xmin, bh = b.ymax - b.ymin;
@@ -72,20 +83,42 @@ Status buildRoom(const Scene& scene, const CameraView& camera, const LayerSet& l
   out.rectOutline({b.xmin + bw / 2, b.ymin + bh / 2, 0.0}, bw + 2 * ow, bh + 2 * ow, ow,
                   palette::kBoundsOutline, kGridZ);
 
-  if (!layers.has(Layer::Obstacles)) return Status::success();
-  for (const Obstacle& o : scene.obstacles) {
-    if (const auto* box = std::get_if<BoxObstacle>(&o.shape)) {
-      out.box(placed({box->cx, box->cy, box->yaw}, box->height / 2),
-              {box->sx, box->sy, box->height}, palette::kObstacle);
-    } else {
-      const auto& mesh = std::get<MeshObstacle>(o.shape);
-      try {
-        addMesh(loadTriangleMesh(mesh.resolved.empty() ? std::filesystem::path(mesh.file)
-                                                       : mesh.resolved),
-                mesh, out);
-      } catch (const std::exception& e) {
-        return Status::failed(e.what());
+  double tallest = planningBand(scene).top;
+  if (layers.has(Layer::Obstacles)) {
+    for (const Obstacle& o : scene.obstacles) {
+      if (const auto* box = std::get_if<BoxObstacle>(&o.shape)) {
+        out.box(placed({box->cx, box->cy, box->yaw}, box->height / 2),
+                {box->sx, box->sy, box->height}, palette::kObstacle);
+        tallest = std::max(tallest, box->height);
+      } else {
+        const auto& mesh = std::get<MeshObstacle>(o.shape);
+        try {
+          tallest = std::max(
+              tallest,
+              addMesh(loadTriangleMesh(mesh.resolved.empty() ? std::filesystem::path(mesh.file)
+                                                             : mesh.resolved),
+                      mesh, out));
+        } catch (const std::exception& e) {
+          return Status::failed(e.what());
+        }
       }
+    }
+  }
+  if (footprints != nullptr && layers.has(Layer::Footprints)) {
+    const double w = kFootprintOutlinePx * px, z = tallest + 0.01;
+    const auto polyline = [&](const std::vector<Point2>& points, bool closed) {
+      for (std::size_t i = 0; i + 1 < points.size() + (closed ? 1 : 0); ++i) {
+        const Point2& a = points[i];
+        const Point2& c = points[(i + 1) % points.size()];
+        out.segment(a[0], a[1], c[0], c[1], w, palette::kFootprintOutline, z);
+      }
+    };
+    for (std::size_t i = 0; i < footprints->size() && i < scene.obstacles.size(); ++i) {
+      for (const FootprintPolygon& p : (*footprints)[i].polygons) {
+        polyline(p.outer, true);
+        for (const auto& hole : p.holes) polyline(hole, true);
+      }
+      for (const auto& line : (*footprints)[i].lines) polyline(line, false);
     }
   }
   return Status::success();

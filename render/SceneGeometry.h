@@ -5,16 +5,19 @@
 #include "Layers.h"
 #include "Status.h"
 #include "plan/Plan.h"
+#include "collision/Footprint.h"
 #include "plan/PlanPlayback.h"
 #include "scene/Scene.h"
 
 namespace pivot::render {
 
 /// The room: floor, 1 m grid and bounds as flat markings; obstacles as solid, lit bodies of
-/// their height (meshes as their triangles). Line widths follow the camera's scale. Fails only
-/// when a mesh cannot be read.
+/// their height (meshes as their triangles); with the footprints layer and `footprints` (one per
+/// obstacle, as the collision world has them), their outlines and lines as bands just above the
+/// tallest obstacle, so that the top view shows them. Line widths follow the camera's scale.
+/// Fails only when a mesh cannot be read.
 Status buildRoom(const Scene& scene, const CameraView& camera, const LayerSet& layers,
-                 DrawList& out);
+                 DrawList& out, const std::vector<Footprint>* footprints = nullptr);
 
 /// The plan's trails (the box's centre while held, the robot's while it walks alone) and the
 /// robot's footprints every 0.5 m, as floor markings.

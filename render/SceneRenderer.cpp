@@ -127,6 +127,8 @@ std::vector<LegendEntry> SceneRenderer::legendFor(const Frame& f) {
   }
   if (l.has(Layer::Obstacles) && !f.scene->obstacles.empty())
     out.push_back({S::Box, {}, palette::kObstacle, "obstacle"});
+  if (l.has(Layer::Footprints) && f.footprints != nullptr && !f.scene->obstacles.empty())
+    out.push_back({S::Band, {}, palette::kFootprintOutline, "footprint (planning)"});
   const RoadmapState* r = f.roadmaps;
   if (r != nullptr && l.has(Layer::Object) && r->object.nodeCount() > 0) {
     out.push_back({S::Marker, MarkerShape::Square, palette::kGuard, "guard"});
@@ -167,12 +169,14 @@ int SceneRenderer::legendWidth(const Frame& f) const {
 }
 
 Status SceneRenderer::prepareRoom(const CameraView& camera, const Frame& f) {
+  const std::uint32_t footprints =
+      f.footprints != nullptr ? static_cast<std::uint32_t>(Layer::Footprints) : 0u;
   const CacheKey room{f.scene, f.sceneVersion, camera.metersPerPixel,
                       f.layers.bits & (static_cast<std::uint32_t>(Layer::Grid) |
-                                       static_cast<std::uint32_t>(Layer::Obstacles))};
+                                       static_cast<std::uint32_t>(Layer::Obstacles) | footprints)};
   if (!(room == roomKey_)) {
     DrawList list;
-    if (Status s = buildRoom(*f.scene, camera, f.layers, list); !s.ok()) return s;
+    if (Status s = buildRoom(*f.scene, camera, f.layers, list, f.footprints); !s.ok()) return s;
     room_->upload(list);
     roomKey_ = room;
   }

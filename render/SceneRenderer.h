@@ -14,6 +14,7 @@
 #include "Legend.h"
 #include "RenderContext.h"
 #include "RoadmapGeometry.h"
+#include "collision/Footprint.h"
 #include "Status.h"
 #include "TextAtlas.h"
 #include "plan/Plan.h"
@@ -43,6 +44,8 @@ struct Frame {
   /// The box's full pose (a whole-body motion's frame, tilted while pivoting), drawn instead of
   /// the flat box at start or at the playback time.
   std::optional<Eigen::Isometry3d> box;
+  /// Each obstacle's footprint, for the footprints layer (from the scene's collision world).
+  const std::vector<Footprint>* footprints = nullptr;
   /// Lines and markers drawn over everything, e.g. the GUI's handles and selected node.
   const DrawList* highlight = nullptr;
   LayerSet layers = LayerSet::defaults();

@@ -13,6 +13,7 @@ add_executable(pivot_unit_tests
   unit/SceneJsonTest.cpp
   unit/SceneErrorTest.cpp
   unit/CollisionWorldTest.cpp
+  unit/FootprintTest.cpp
   unit/RectDistanceTest.cpp
   unit/MotionValidatorTest.cpp
   unit/PlanValidatorTest.cpp

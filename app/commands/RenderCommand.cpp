@@ -225,6 +225,7 @@ int runRender(const RenderArgs& args) {
   frame.time = motion ? std::nullopt : args.time;
   frame.box = boxPose;
   frame.layers = layers;
+  frame.footprints = &loaded->world.footprints();
   // The renderer's GL objects go before the context that owns them.
   std::unique_ptr<render::SceneRenderer> renderer;
   render::Image image;
@@ -281,8 +282,8 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
   sub->add_option(
          "--layers", args->layers,
          "comma-separated layers: grid, obstacles, boxes, object, grasps, regrasp, "
-         "walk, diffusion, plan, robot, legend, contacts, all, none, grasp:<index>; default: all "
-         "but walk")
+         "walk, diffusion, plan, robot, legend, contacts, footprints (the obstacles' outlines "
+         "that planning sees), all, none, grasp:<index>; default: all but walk and footprints")
       ->capture_default_str();
   sub->add_option("--out", args->out, "PNG file to write")->required();
   sub->callback([&run, args] { run = [args] { return runRender(*args); }; });

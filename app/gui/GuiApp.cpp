@@ -436,6 +436,7 @@ render::Status GuiApp::drawViewport() {
   f.plan = showPlan ? &*state_.plan : nullptr;
   f.planVersion = state_.planVersion;
   f.layers = state_.layers;
+  if (state_.world) f.footprints = &state_.world->footprints();
   f.legendTop = insets().top;
   if (state_.mode == GuiMode::Debug && state_.cursor) {
     f.roadmaps = &state_.cursor->state();

@@ -114,6 +114,8 @@ void GuiApp::shortcuts() {
       save();
   }
   if (ctrl && pressed(keys::kO)) state_.openRequested = std::filesystem::path();
+  if (!ctrl && pressed(keys::kF))
+    state_.layers.set(render::Layer::Footprints, !state_.layers.has(render::Layer::Footprints));
   if (state_.mode == GuiMode::Edit && state_.selection.kind == Selection::Kind::Obstacle) {
     if (pressed(keys::kDelete)) {
       const Scene before = state_.scene;
@@ -163,6 +165,11 @@ void GuiApp::menuBar() {
     if (ImGui::MenuItem("Top", nullptr, !state_.perspective)) state_.perspective = false;
     if (ImGui::MenuItem("Perspective", nullptr, state_.perspective)) state_.perspective = true;
     if (ImGui::MenuItem("Frame the scene")) state_.framed = false;
+    ImGui::Separator();
+    // What planning sees of each obstacle: the outlines of its footprint.
+    bool footprints = state_.layers.has(render::Layer::Footprints);
+    if (ImGui::MenuItem("Footprints", "F", footprints))
+      state_.layers.set(render::Layer::Footprints, !footprints);
     ImGui::EndMenu();
   }
   // The file name, not the whole path: the bar stays short and a snapshot does not depend on
@@ -172,8 +179,7 @@ void GuiApp::menuBar() {
       (state_.dirty ? " *" : "");
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
   ImGui::TextUnformatted(title.c_str());
-  if (!state_.path.empty() && ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s", state_.path.c_str());
+  if (!state_.path.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state_.path.c_str());
   ImGui::EndMainMenuBar();
 }
 

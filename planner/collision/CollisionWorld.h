@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "collision/Assembly.h"
+#include "collision/Footprint.h"
+#include "collision/FootprintIndex.h"
 #include "collision/Solid.h"
 #include "scene/Scene.h"
 
@@ -18,15 +20,17 @@ struct QueryCounters {
   std::uint64_t distance = 0;
 };
 
-/// The static obstacles of a scene in FCL (boxes, meshes, and walls just outside the bounds)
-/// and queries of moving assemblies against them. One world per thread: queries update the
-/// counters and reuse scratch objects.
+/// The static obstacles of a scene (boxes, meshes, and walls just outside the bounds) and queries
+/// of moving assemblies against them. Planning sees every obstacle through its footprint (the
+/// floor area its geometry covers within the planning bodies' height band), with exact planar
+/// queries whatever the obstacle's kind; FCL answers what is truly 3D (a robot's links), its
+/// meshes built on the first such query. One world per thread: queries update the counters.
 class CollisionWorld {
  public:
   /// Name that queries report for the walls around the bounds.
   static constexpr const char* kBoundsName = "bounds";
 
-  /// Builds the obstacles; throws InputError when a mesh cannot be read.
+  /// Builds the obstacles' footprints; throws InputError when a mesh cannot be read.
   explicit CollisionWorld(const Scene& scene);
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;
@@ -46,6 +50,13 @@ class CollisionWorld {
   /// Name of the obstacle nearest to `a` at `frame` ("the box" for `also`), for messages.
   std::string nearestObstacle(const Assembly& a, const Pose2& frame,
                               const PrismPart* also = nullptr) const;
+
+  /// Each obstacle's footprint in scene order, then the four walls around the bounds.
+  const std::vector<Footprint>& footprints() const;
+  /// The name of footprint `i` (an obstacle's, or "bounds").
+  const std::string& footprintName(std::size_t i) const;
+  /// All footprints' edges, for planar geometry such as the passages between obstacles.
+  const FootprintIndex& footprintIndex() const;
 
   const QueryCounters& counters() const { return counters_; }
   void resetCounters() { counters_ = {}; }

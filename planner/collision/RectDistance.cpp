@@ -12,6 +12,8 @@ FloorRect FloorRect::make(const Pose2& pose, double sx, double sy) {
   r.hx = sx / 2.0;
   r.hy = sy / 2.0;
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  r.c = c;
+  r.s = s;
   const double u[4] = {r.hx, -r.hx, -r.hx, r.hx};
   const double v[4] = {r.hy, r.hy, -r.hy, -r.hy};
   r.minX = r.minY = std::numeric_limits<double>::infinity();
@@ -33,7 +35,7 @@ namespace {
 
 // Whether b's corners all lie beyond one of a's axes (a separating axis of a).
 bool separatedByAxesOf(const FloorRect& a, const FloorRect& b) {
-  const double c = std::cos(a.pose.yaw), s = std::sin(a.pose.yaw);
+  const double c = a.c, s = a.s;
   double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   double hi[2] = {-lo[0], -lo[1]};
   for (int i = 0; i < 4; ++i) {

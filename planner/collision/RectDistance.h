@@ -11,6 +11,7 @@ namespace pivot {
 struct FloorRect {
   Pose2 pose;
   double hx = 0.0, hy = 0.0;
+  double c = 1.0, s = 0.0;          ///< cos and sin of the heading
   std::array<double, 8> corners{};  ///< x0 y0 x1 y1 ... counter-clockwise
   double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
 

@@ -66,6 +66,17 @@ std::vector<SceneProblem> checkScene(const Scene& scene, const CollisionWorld& w
   std::vector<SceneProblem> problems;
   checkPlacement(scene, world, "start", scene.start, problems);
   checkPlacement(scene, world, "goal", scene.goal, problems);
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    if (!world.footprints()[i].empty()) continue;
+    const HeightBand band = planningBand(scene);
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "' has no footprint: none of it lies between %g m (floor) and %g m (the "
+                  "bodies' top), so planning ignores it",
+                  band.floor, band.top);
+    problems.push_back(
+        {false, "obstacles[" + std::to_string(i) + "]", "'" + scene.obstacles[i].name + buf});
+  }
   if (!resolveScenePath(scene, scene.robot.model)) {
     problems.push_back({false, "robot.model",
                         "file '" + scene.robot.model +

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
-#include "collision/RectDistance.h"
 
 namespace pivot {
 
@@ -18,19 +15,7 @@ constexpr int kBridgeAttemptsPerTry = 10;
 
 ConfigurationSampler::ConfigurationSampler(const Scene& scene, const CollisionWorld& world,
                                            Assembly body)
-    : scene_(&scene), world_(&world), body_(std::move(body)) {
-  for (const Obstacle& o : scene.obstacles) {
-    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
-      obstacles_.push_back({{b->cx, b->cy, b->yaw}, b->sx / 2.0, b->sy / 2.0});
-    } else {
-      const auto& m = std::get<MeshObstacle>(o.shape);
-      obstacles_.push_back({m.pose, 0.0, 0.0});
-    }
-  }
-  // The bounds' walls are obstacles too.
-  for (const BoxObstacle& wall : boundsWalls(scene.bounds))
-    obstacles_.push_back({{wall.cx, wall.cy, wall.yaw}, wall.sx / 2.0, wall.sy / 2.0});
-}
+    : scene_(&scene), world_(&world), body_(std::move(body)) {}
 
 Pose2 ConfigurationSampler::uniform(Rng& rng) const {
   const Bounds& b = scene_->bounds;
@@ -40,14 +25,13 @@ Pose2 ConfigurationSampler::uniform(Rng& rng) const {
 }
 
 double ConfigurationSampler::alignedYaw(Rng& rng, double x, double y) const {
-  double best = std::numeric_limits<double>::infinity();
+  // Walls run along their outlines: the nearest edge of any footprint gives the heading.
+  const FootprintIndex& index = world_->footprintIndex();
+  const NearestEdge nearest = index.nearestEdge(x, y);
   double yaw = 0.0;
-  for (const Orientation& o : obstacles_) {
-    const double d = pointRectDistance(x, y, o.pose, o.hx, o.hy);
-    if (d < best) {
-      best = d;
-      yaw = o.pose.yaw;
-    }
+  if (nearest.edge >= 0) {
+    const FootprintEdge& e = index.edges()[static_cast<std::size_t>(nearest.edge)];
+    yaw = std::atan2(e.b[1] - e.a[1], e.b[0] - e.a[0]);
   }
   const double quarter = std::numbers::pi / 2.0;
   return wrapAngle(yaw + quarter * static_cast<double>(rng.below(4)) + 0.02 * rng.normal());

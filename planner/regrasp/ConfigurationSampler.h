@@ -26,20 +26,16 @@ class ConfigurationSampler {
   std::optional<Pose2> sample(Rng& rng, int tries = 50) const;
   /// A free configuration in a narrow place (bridge test), or nothing.
   std::optional<Pose2> narrow(Rng& rng) const;
-  /// Heading of the obstacle nearest to (x, y), plus a random multiple of pi/2 and a little noise.
+  /// Heading of the footprint edge nearest to (x, y), plus a random multiple of pi/2 and a little
+  /// noise.
   double alignedYaw(Rng& rng, double x, double y) const;
 
   const Assembly& body() const { return body_; }
 
  private:
-  struct Orientation {
-    Pose2 pose;     ///< centre and heading of an obstacle
-    double hx, hy;  ///< half sizes (meshes: a disc of radius hx)
-  };
   const Scene* scene_;
   const CollisionWorld* world_;
   Assembly body_;
-  std::vector<Orientation> obstacles_;
 };
 
 }  // namespace pivot

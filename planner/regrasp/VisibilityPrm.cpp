@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "collision/RectDistance.h"
+#include "regrasp/PassageGaps.h"
 
 namespace pivot {
 
@@ -36,28 +36,12 @@ VisibilityPrm::VisibilityPrm(const Scene& scene, const CollisionWorld& world,
 }
 
 void VisibilityPrm::findGaps() {
-  // Gaps between two box obstacles (or an obstacle and the bounds) that the box could fit
-  // through are the narrow passages of the scene: each is tried as a crossing, across the gap,
-  // before any random sample, so no seed misses one.
-  std::vector<BoxObstacle> boxes;
-  for (const Obstacle& o : scene_->obstacles)
-    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) boxes.push_back(*b);
-  for (const BoxObstacle& wall : boundsWalls(scene_->bounds)) boxes.push_back(wall);
-  std::vector<FloorRect> rects;
-  for (const BoxObstacle& b : boxes)
-    rects.push_back(FloorRect::make({b.cx, b.cy, b.yaw}, b.sx, b.sy));
+  // Gaps between obstacles (or an obstacle and the bounds) that the box could fit through are
+  // the narrow passages of the scene: each is tried as a crossing, across the gap, before any
+  // random sample, so no seed misses one.
   const double fit = std::min(scene_->object_sx, scene_->object_sy);
   const double widest = 2.0 * std::max(scene_->object_sx, scene_->object_sy);
-  for (std::size_t i = 0; i < rects.size(); ++i) {
-    for (std::size_t j = i + 1; j < rects.size(); ++j) {
-      const double gap = rectDistance(rects[i], rects[j]);
-      if (gap <= fit || gap > widest) continue;
-      const auto [p, q] = rectClosestPoints(rects[i], rects[j]);
-      const double across = std::atan2(q[1] - p[1], q[0] - p[0]);
-      gaps_.push_back(
-          {(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, wrapAngle(across + std::numbers::pi / 2.0)});
-    }
-  }
+  gaps_ = passageGaps(world_->footprintIndex(), fit, widest);
 }
 
 int VisibilityPrm::addNode(const Pose2& q, NodeKind kind) {
