@@ -100,6 +100,11 @@ target_link_libraries(pivot_bench_motion PRIVATE pivot_planner benchmark::benchm
 target_compile_definitions(pivot_bench_motion PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench_motion_smoke
   COMMAND pivot_bench_motion --benchmark_min_time=0.001 --benchmark_filter=Corridor)
+add_executable(pivot_bench_footprint bench/FootprintBench.cpp)
+target_link_libraries(pivot_bench_footprint PRIVATE pivot_planner benchmark::benchmark)
+target_compile_definitions(pivot_bench_footprint PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_footprint_smoke
+  COMMAND pivot_bench_footprint --benchmark_min_time=0.001 --benchmark_filter=Distance)
 add_executable(pivot_bench_render bench/RenderBench.cpp)
 target_link_libraries(pivot_bench_render PRIVATE pivot_render benchmark::benchmark)
 target_compile_definitions(pivot_bench_render PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

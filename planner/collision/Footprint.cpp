@@ -24,6 +24,8 @@ using ClipperLib::Paths;
 constexpr double kUnit = 1e-6;
 // An open piece this close (in units) to an area's outline lies on it: the area holds it.
 constexpr double kOnOutlineUnits = 2.0;
+// A projected triangle narrower than this (in units) has no area: it is a segment.
+constexpr double kThinUnits = 1.0;
 
 cInt units(double v) {
   return static_cast<cInt>(std::llround(v / kUnit));
@@ -63,30 +65,90 @@ __int128 doubledArea(const Path& p) {
   return sum;
 }
 
+// A polygon whose area is less than `units` times its longest chord is a sliver seen edge-on
+// (an upright face, or one rounded off its line): it covers no floor worth having.
+bool thinnerThan(const Path& p, __int128 area, double units) {
+  double longest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      longest = std::max(longest, std::hypot(static_cast<double>(p[i].X - p[j].X),
+                                             static_cast<double>(p[i].Y - p[j].Y)));
+  const double a = static_cast<double>(area < 0 ? -area : area) / 2.0;
+  return a <= units * longest;
+}
+
 bool lexLess(const IntPoint& a, const IntPoint& b) {
   return a.X < b.X || (a.X == b.X && a.Y < b.Y);
 }
 
-// The loops where the plane z = height cuts the mesh: each triangle that crosses it gives a
-// segment between the two edges it crosses, and segments chain through shared mesh edges.
-// Chains that do not close (an open mesh, an edge shared by three triangles) are dropped: the
-// triangles' own projections already hold their geometry. Each loop runs with the solid on its
+std::uint64_t edgeKey(int i, int j) {
+  const auto lo = static_cast<std::uint64_t>(std::min(i, j));
+  const auto hi = static_cast<std::uint64_t>(std::max(i, j));
+  return (lo << 32) | hi;
+}
+
+// Which triangles belong to a closed part of the mesh: a set of triangles joined through shared
+// edges, each of whose edges is shared by exactly two of them, so that it bounds a solid (a
+// solid that touches another part at a vertex stays closed). Triangles that repeat a vertex
+// have no area and no say.
+std::vector<bool> closedParts(const TriangleMesh& mesh) {
+  const std::size_t n = mesh.triangles.size();
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) {
+      int& p = parent[static_cast<std::size_t>(i)];
+      p = parent[static_cast<std::size_t>(p)];
+      i = p;
+    }
+    return i;
+  };
+  const auto proper = [](const std::array<int, 3>& t) {
+    return t[0] != t[1] && t[1] != t[2] && t[0] != t[2];
+  };
+  std::vector<std::pair<std::uint64_t, int>> edges;  // edge, triangle
+  edges.reserve(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& t = mesh.triangles[i];
+    if (!proper(t)) continue;
+    for (int k = 0; k < 3; ++k)
+      edges.push_back({edgeKey(t[k], t[(k + 1) % 3]), static_cast<int>(i)});
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<int> badEdge;  // a triangle of each edge not shared by exactly two
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    for (; j < edges.size() && edges[j].first == edges[i].first; ++j)
+      parent[static_cast<std::size_t>(root(edges[j].second))] = root(edges[i].second);
+    if (j - i != 2) badEdge.push_back(edges[i].second);
+    i = j;
+  }
+  std::vector<bool> open(n, false);
+  for (const int t : badEdge) open[static_cast<std::size_t>(root(t))] = true;
+  std::vector<bool> closed(n, false);
+  for (std::size_t i = 0; i < n; ++i)
+    closed[i] =
+        proper(mesh.triangles[i]) && !open[static_cast<std::size_t>(root(static_cast<int>(i)))];
+  return closed;
+}
+
+// The loops where the plane z = height cuts the mesh's closed parts: each triangle that crosses it
+// gives a segment between the two edges it crosses, and segments chain through shared mesh edges.
+// Chains that do not close (an edge shared by three triangles) are dropped: the triangles' own
+// projections already hold their geometry. Each loop runs with the solid on its
 // left as most of its triangles' normals say (outlines counter-clockwise, holes clockwise), so
 // that loops of overlapping parts add up instead of cancelling.
 Paths crossSection(const std::vector<Vertex3>& v, const std::vector<std::array<int, 3>>& tris,
-                   double height) {
+                   const std::vector<bool>& closed, double height) {
   struct Cut {
     std::uint64_t key[2];
     IntPoint point[2];
     double inward[2];  // the triangle's normal turned a quarter: the way the loop should run
   };
-  const auto edgeKey = [](int i, int j) {
-    const auto lo = static_cast<std::uint64_t>(std::min(i, j));
-    const auto hi = static_cast<std::uint64_t>(std::max(i, j));
-    return (lo << 32) | hi;
-  };
   std::vector<Cut> cuts;
-  for (const auto& t : tris) {
+  for (std::size_t ti = 0; ti < tris.size(); ++ti) {
+    if (!closed[ti]) continue;
+    const auto& t = tris[ti];
     bool above[3];
     for (int k = 0; k < 3; ++k) above[k] = v[static_cast<std::size_t>(t[k])].z > height;
     if (above[0] == above[1] && above[1] == above[2]) continue;
@@ -314,7 +376,7 @@ Footprint meshFootprint(const TriangleMesh& mesh, const Pose2& pose, double scal
     while (p.size() > 1 && p.back() == p.front()) p.pop_back();
     if (p.size() < 2) continue;  // a point
     const __int128 area = doubledArea(p);
-    if (area == 0) {
+    if (thinnerThan(p, area, kThinUnits)) {
       const auto [a, b] = std::minmax_element(p.begin(), p.end(), lexLess);
       segments.push_back({*a, *b});
       continue;
@@ -326,9 +388,13 @@ Footprint meshFootprint(const TriangleMesh& mesh, const Pose2& pose, double scal
   // cross-sections at the band's floor and top (an outline around a courtyard keeps the
   // courtyard free). Filled on their own first: Clipper's result runs counter-clockwise
   // whichever way the mesh's triangles face.
+  const std::vector<bool> closed = closedParts(mesh);
   for (const double height : {band.floor, band.top}) {
-    Paths loops = crossSection(v, mesh.triangles, height);
+    Paths loops = crossSection(v, mesh.triangles, closed, height);
     if (loops.empty()) continue;
+    // Where a face's diagonal crosses the plane the loop gets a point on a straight stretch,
+    // off it by rounding: such points (within 1.5 µm of the line through their neighbours) go.
+    ClipperLib::CleanPolygons(loops, 1.5);
     ClipperLib::Clipper fill;
     fill.AddPaths(loops, ClipperLib::ptSubject, true);
     Paths filled;
@@ -345,39 +411,60 @@ Footprint meshFootprint(const TriangleMesh& mesh, const Pose2& pose, double scal
 
   // Segments outside every area are upright sheets with no thickness: keep them as lines.
   segments = mergeCollinear(std::move(segments));
-  Paths open;
-  open.reserve(segments.size());
-  for (const auto& [a, b] : segments) open.push_back({a, b});
-  Paths outlines;
-  ClipperLib::ClosedPathsFromPolyTree(tree, outlines);
-  ClipperLib::Clipper cut;
-  cut.AddPaths(open, ClipperLib::ptSubject, false);
-  cut.AddPaths(outlines, ClipperLib::ptClip, true);
-  ClipperLib::PolyTree rest;
-  cut.Execute(ClipperLib::ctDifference, rest, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  Paths pieces;
-  ClipperLib::OpenPathsFromPolyTree(rest, pieces);
-  // What lies along an outline is held by the area already.
+  // Each segment split where it meets the areas' outlines; the pieces that lie inside an area
+  // or along its outline are held by the area already. (Clipper's open-path clipping would do
+  // this, but 6.4 drops some horizontal open paths.)
   Footprint areaOnly;
   areaOnly.polygons = fp.polygons;
   const FootprintIndex outline({areaOnly});
   const double onOutline = kOnOutlineUnits * kUnit;
-  for (const Path& piece : pieces) {
-    if (piece.size() < 2) continue;
-    std::vector<Point2> line;
-    for (const IntPoint& q : piece) line.push_back(metres(q));
-    bool along = true;
-    for (std::size_t i = 0; along && i + 1 < line.size(); ++i) {
-      for (const double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        const double x = line[i][0] + t * (line[i + 1][0] - line[i][0]);
-        const double y = line[i][1] + t * (line[i + 1][1] - line[i][1]);
-        if (outline.nearestEdge(x, y).distance > onOutline && !outline.inside(x, y)) {
-          along = false;
-          break;
+  const auto held = [&](const Point2& p) {
+    return outline.inside(p[0], p[1]) || outline.nearestEdge(p[0], p[1]).distance <= onOutline;
+  };
+  std::vector<int> near;
+  std::vector<double> cuts;
+  for (const auto& [ia, ib] : segments) {
+    const Point2 a = metres(ia), b = metres(ib);
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    cuts.assign({0.0, 1.0});
+    outline.edgesNear({std::min(a[0], b[0]), std::min(a[1], b[1])},
+                      {std::max(a[0], b[0]), std::max(a[1], b[1])}, onOutline, near);
+    for (const int id : near) {
+      const FootprintEdge& e = outline.edges()[static_cast<std::size_t>(id)];
+      const double ex = e.b[0] - e.a[0], ey = e.b[1] - e.a[1];
+      const double denom = dx * ey - dy * ex;
+      const double len2 = dx * dx + dy * dy;
+      if (std::abs(denom) <= 1e-12 * std::sqrt(len2 * (ex * ex + ey * ey))) {
+        // Parallel: where the edge's ends fall along the segment.
+        for (const Point2& q : {e.a, e.b}) {
+          const double t = ((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / len2;
+          if (t > 0.0 && t < 1.0) cuts.push_back(t);
         }
+        continue;
       }
+      const double t = ((e.a[0] - a[0]) * ey - (e.a[1] - a[1]) * ex) / denom;
+      const double u = ((e.a[0] - a[0]) * dy - (e.a[1] - a[1]) * dx) / denom;
+      if (t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0) cuts.push_back(t);
     }
-    if (!along) fp.lines.push_back(std::move(line));
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<Point2> line;
+    const auto finish = [&] {
+      if (line.size() >= 2) fp.lines.push_back(std::move(line));
+      line.clear();
+    };
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const double t0 = cuts[k], t1 = cuts[k + 1];
+      if (t1 <= t0) continue;
+      const Point2 p0{a[0] + t0 * dx, a[1] + t0 * dy}, p1{a[0] + t1 * dx, a[1] + t1 * dy};
+      const Point2 mid{(p0[0] + p1[0]) / 2.0, (p0[1] + p1[1]) / 2.0};
+      if (held(mid)) {
+        finish();
+        continue;
+      }
+      if (line.empty()) line.push_back(p0);
+      line.push_back(p1);
+    }
+    finish();
   }
   return fp;
 }

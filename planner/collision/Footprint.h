@@ -59,9 +59,11 @@ Footprint boxFootprint(const BoxObstacle& box, const HeightBand& band);
 
 /// The footprint of a triangle mesh placed by `pose` (vertices scaled by `scale` first, z up):
 /// the union of the floor projections of its triangles clipped to the band, together with the
-/// cross-sections of its closed parts at the band's floor and top (so that a closed solid
-/// covers its inside, even where only its side walls lie within the band). Works for meshes of
-/// any shape: several components, not convex, not closed, with degenerate triangles.
+/// cross-sections of its closed parts at the band's floor and top, so that a solid covers its
+/// inside even where only its sides lie within the band (a closed part: connected triangles
+/// each of whose edges is shared by exactly two; an open surface, such as walls of zero
+/// thickness, covers only what its triangles project onto). Works for meshes of any shape:
+/// several components, not convex, not closed, with degenerate triangles.
 Footprint meshFootprint(const TriangleMesh& mesh, const Pose2& pose, double scale,
                         const HeightBand& band);
 

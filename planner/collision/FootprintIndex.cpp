@@ -192,6 +192,29 @@ bool FootprintIndex::walk(const Keep& keep, const Visit& visit) const {
   return false;
 }
 
+template <class Gap, class Keep, class Visit>
+void FootprintIndex::nearestFirst(const Gap& gap, const Keep& keep, const Visit& visit) const {
+  if (nodes_.empty()) return;
+  int stack[kStackSize];
+  int top = 0;
+  stack[top++] = 0;
+  const auto nodeGap = [&](int i) { return gap(nodes_[static_cast<std::size_t>(i)]); };
+  while (top > 0) {
+    const int i = stack[--top];
+    if (!keep(nodeGap(i))) continue;
+    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    if (n.left >= 0) {
+      // The nearer child on top of the stack: it tightens the bound before the other is seen.
+      const bool leftFirst = nodeGap(n.left) <= nodeGap(n.right);
+      stack[top++] = leftFirst ? n.right : n.left;
+      stack[top++] = leftFirst ? n.left : n.right;
+      continue;
+    }
+    for (int k = n.first; k < n.first + n.count; ++k)
+      if (visit(order_[static_cast<std::size_t>(k)])) return;
+  }
+}
+
 void FootprintIndex::buildCells() {
   cells_.clear();
   cellsX_ = cellsY_ = 0;
@@ -351,46 +374,25 @@ bool FootprintIndex::overlaps(const FloorRect& r) const {
 double FootprintIndex::distance(const FloorRect& r, double atMost) const {
   if (nodes_.empty()) return atMost;
   const RectFrame f(r);
-  double best = atMost;
-  double bestSq = atMost * atMost;
-  int stack[kStackSize];
-  int top = 0;
-  stack[top++] = 0;
   const auto gapSq = [&](double minX, double minY, double maxX, double maxY) {
     const double gx = std::max({minX - r.maxX, r.minX - maxX, 0.0});
     const double gy = std::max({minY - r.maxY, r.minY - maxY, 0.0});
     return gx * gx + gy * gy;
   };
-  const auto nodeGap = [&](int i) {
-    const Node& n = nodes_[static_cast<std::size_t>(i)];
-    return gapSq(n.minX, n.minY, n.maxX, n.maxY);
-  };
-  while (top > 0) {
-    const int i = stack[--top];
-    if (nodeGap(i) >= bestSq) continue;
-    const Node& n = nodes_[static_cast<std::size_t>(i)];
-    if (n.left >= 0) {
-      // Nearer child on top of the stack: it tightens `best` before the other is looked at.
-      const bool leftFirst = nodeGap(n.left) <= nodeGap(n.right);
-      stack[top++] = leftFirst ? n.right : n.left;
-      stack[top++] = leftFirst ? n.left : n.right;
-      continue;
-    }
-    for (int k = n.first; k < n.first + n.count; ++k) {
-      const FootprintEdge& e =
-          edges_[static_cast<std::size_t>(order_[static_cast<std::size_t>(k)])];
-      if (gapSq(std::min(e.a[0], e.b[0]), std::min(e.a[1], e.b[1]), std::max(e.a[0], e.b[0]),
-                std::max(e.a[1], e.b[1])) >= bestSq)
-        continue;
-      const double d = segmentBoxSquared(f.local(e.a), f.local(e.b), f.hx, f.hy);
-      if (d < bestSq) {
-        bestSq = d;
-        if (bestSq <= 0.0) return 0.0;
-      }
-    }
-  }
-  if (inside(r.pose.x, r.pose.y)) return 0.0;
-  return bestSq < atMost * atMost ? std::sqrt(bestSq) : best;
+  double bestSq = atMost * atMost;
+  nearestFirst([&](const Node& n) { return gapSq(n.minX, n.minY, n.maxX, n.maxY); },
+               [&](double gap) { return gap < bestSq; },
+               [&](int id) {
+                 const FootprintEdge& e = edges_[static_cast<std::size_t>(id)];
+                 if (gapSq(std::min(e.a[0], e.b[0]), std::min(e.a[1], e.b[1]),
+                           std::max(e.a[0], e.b[0]), std::max(e.a[1], e.b[1])) >= bestSq)
+                   return false;
+                 bestSq =
+                     std::min(bestSq, segmentBoxSquared(f.local(e.a), f.local(e.b), f.hx, f.hy));
+                 return bestSq <= 0.0;
+               });
+  if (bestSq <= 0.0 || inside(r.pose.x, r.pose.y)) return 0.0;
+  return bestSq < atMost * atMost ? std::sqrt(bestSq) : atMost;
 }
 
 std::vector<int> FootprintIndex::touching(const FloorRect& r) const {
@@ -430,11 +432,13 @@ std::pair<int, double> FootprintIndex::nearestFootprint(const FloorRect& r) cons
 NearestEdge FootprintIndex::nearestEdge(double x, double y) const {
   NearestEdge best;
   double bestSq = std::numeric_limits<double>::infinity();
-  walk(
+  nearestFirst(
       [&](const Node& n) {
-        const double g = boxGap(x, y, x, y, n.minX, n.minY, n.maxX, n.maxY);
-        return g * g <= bestSq;
+        const double gx = std::max({n.minX - x, x - n.maxX, 0.0});
+        const double gy = std::max({n.minY - y, y - n.maxY, 0.0});
+        return gx * gx + gy * gy;
       },
+      [&](double gap) { return gap <= bestSq; },  // ties too: they may have a lower index
       [&](int id) {
         const FootprintEdge& e = edges_[static_cast<std::size_t>(id)];
         const double d = pointSegmentSquared(x, y, e.a, e.b);

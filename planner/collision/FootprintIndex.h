@@ -68,6 +68,10 @@ class FootprintIndex {
   /// until it returns true (then true).
   template <class Keep, class Visit>
   bool walk(const Keep& keep, const Visit& visit) const;
+  /// Best first: the nodes whose `gap` (a lower bound of what their edges can give) `keep`
+  /// accepts, the nearer child first, calling `visit` on their edges until it returns true.
+  template <class Gap, class Keep, class Visit>
+  void nearestFirst(const Gap& gap, const Keep& keep, const Visit& visit) const;
   void buildCells();
   /// Footprints with the point inside one of their areas (ray crossings), ascending.
   void containing(double x, double y, std::vector<int>& out) const;

@@ -7,7 +7,8 @@
 
 namespace pivot {
 
-/// Triangles of a mesh file, all its meshes merged, in the file's units and axes.
+/// Triangles of a mesh file, all its meshes merged, in the file's units and axes; vertices at the
+/// same position are one vertex, so triangles that meet share their edges.
 struct TriangleMesh {
   std::vector<std::array<double, 3>> vertices;
   std::vector<std::array<int, 3>> triangles;

@@ -15,7 +15,11 @@ constexpr double kEndInset = 1e-4;
 struct Span {
   Point2 p, q;
   double length = 0.0;
+  bool facing = false;  ///< between parallel edges that face each other: the passage's middle
 };
+
+// Spans this close in length (m) are as narrow as each other.
+constexpr double kSameLength = 1e-7;
 
 Point2 closestOn(const Point2& a, const Point2& b, const Point2& x) {
   const double ex = b[0] - a[0], ey = b[1] - a[1];
@@ -57,7 +61,7 @@ Span shortestSpan(const FootprintEdge& e, const FootprintEdge& f) {
   const double t = (t0 + t1) / 2.0;
   const Point2 p{e.a[0] + t * ex, e.a[1] + t * ey};
   const Point2 q = closestOn(f.a, f.b, p);
-  return {p, q, dist(p, q)};
+  return {p, q, dist(p, q), true};
 }
 
 bool shareEnd(const FootprintEdge& e, const FootprintEdge& f) {
@@ -88,8 +92,12 @@ std::vector<Pose2> passageGaps(const FootprintIndex& index, double narrowest, do
       spans.push_back(s);
     }
   }
-  std::stable_sort(spans.begin(), spans.end(),
-                   [](const Span& a, const Span& b) { return a.length < b.length; });
+  // Narrowest first; of spans as narrow, those between facing edges (a slot's middle rather
+  // than its corner).
+  std::stable_sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) {
+    if (std::abs(a.length - b.length) > kSameLength) return a.length < b.length;
+    return a.facing && !b.facing;
+  });
   std::vector<Pose2> gaps;
   for (const Span& s : spans) {
     const Point2 mid{(s.p[0] + s.q[0]) / 2.0, (s.p[1] + s.q[1]) / 2.0};

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "collision/RectDistance.h"
+#include "regrasp/PassageGaps.h"
 
 namespace pivot {
 
@@ -84,6 +85,19 @@ WalkRoadmap::WalkRoadmap(const Scene& scene, const CollisionWorld& world,
   // with this clearance the footprint's circumcircle is free.
   const Rect r = walkingFootprint(scene.robot);
   room_ = walker_.radius - std::min(r.sx, r.sy) / 2.0 + kRoomMargin;
+  // The doors of the scene, from the obstacles' footprints: gaps the robot fits through facing
+  // along them. Each goes in first, facing through, so no seed misses a door.
+  if (settings_.door_nodes) {
+    const double width = std::max(r.sx, r.sy);
+    for (const Pose2& g : passageGaps(world.footprintIndex(), width, 2.0 * width))
+      for (const double turn : {0.0, std::numbers::pi / 2.0}) {
+        const Pose2 door{g.x, g.y, wrapAngle(g.yaw + turn)};
+        if (!world.collides(walker_, door)) {
+          doors_.push_back(door);
+          break;
+        }
+      }
+  }
 }
 
 const PlanarPath& WalkRoadmap::edgePath(int edge, int from) const {
@@ -181,8 +195,11 @@ bool WalkRoadmap::mayTouch(const DirectedPath& d, const PrismPart& box) const {
 
 bool WalkRoadmap::grow(Rng& rng, Trace* trace) {
   std::optional<Pose2> q;
-  const bool queued = !pending_.empty();
-  if (queued) {
+  const bool queued = doors_.empty() && !pending_.empty();
+  if (!doors_.empty()) {
+    q = doors_.front();
+    doors_.pop_front();
+  } else if (queued) {
     q = pending_.front();
     pending_.pop_front();
   } else {

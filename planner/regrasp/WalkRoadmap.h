@@ -36,6 +36,11 @@ struct WalkRoadmapSettings {
   /// robot has room to turn in place, so the passage is entered and left facing through it.
   /// 0 turns it off.
   double narrow_clearance = 0.1;
+  /// The first nodes stand in the scene's doors (passage gaps between obstacle footprints as
+  /// wide as the robot to twice that, see passageGaps), facing through, each with its narrow
+  /// place's poses on both sides: a door crossed by no random sample would leave the rooms it
+  /// joins apart.
+  bool door_nodes = true;
   int max_failures = 100;    ///< build() stops after this many grow() failures in a row
   int query_neighbors = 24;  ///< roadmap nodes a query tries to join each of its ends to
 };
@@ -110,7 +115,8 @@ class WalkRoadmap {
   /// Clearance at which the robot can turn in place: its circumradius minus its half depth.
   double room_ = 0.0;
   Roadmap roadmap_;
-  /// Poses queued by narrow nodes, added by the next grow() calls, oldest first.
+  /// Door poses, added by the first grow() calls; then poses queued by narrow nodes, oldest first.
+  std::deque<Pose2> doors_;
   std::deque<Pose2> pending_;
   /// Per edge id: [0] walked from edge.a to edge.b, [1] from edge.b to edge.a.
   std::vector<std::array<DirectedPath, 2>> edgePaths_;

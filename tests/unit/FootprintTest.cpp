@@ -157,6 +157,39 @@ TEST(Footprint, UprightSheetWithNoThicknessIsALine) {
   EXPECT_NEAR(index.distance(rectAt(1.0, 2.5, 0.0, 0.5, 0.5)), 0.25, 1e-6);
 }
 
+TEST(Footprint, RoomOfSheetsJoinedAtTheCornersLeavesItsFloorFree) {
+  // Four upright walls of no thickness that meet at the corners: their cross-section closes
+  // round the room, but they bound no solid, so the room's floor stays free.
+  TriangleMesh m;
+  const std::vector<Point2> corners = rectangle(0, 0, 6, 4);
+  for (const Point2& c : corners) m.vertices.push_back({c[0], c[1], 0.0});
+  for (const Point2& c : corners) m.vertices.push_back({c[0], c[1], 2.5});
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    m.triangles.push_back({i, j, 4 + j});
+    m.triangles.push_back({i, 4 + j, 4 + i});
+  }
+  const Footprint f = meshFootprint(m, {}, 1.0, kBand);
+  EXPECT_TRUE(f.polygons.empty());
+  double length = 0.0;
+  for (const auto& line : f.lines)
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+      length += std::hypot(line[i + 1][0] - line[i][0], line[i + 1][1] - line[i][1]);
+  EXPECT_NEAR(length, 20.0, 1e-5);
+  const FootprintIndex index({f});
+  EXPECT_FALSE(index.overlaps(rectAt(3.0, 2.0, 0.3, 0.5, 0.5)));
+  EXPECT_NEAR(index.distance(rectAt(3.0, 2.0, 0.0, 0.5, 0.5)), 1.75, 1e-6);
+  // With a solid post in the room the walls are cut against its area: all of them stay.
+  addPrism(m, rectangle(2.9, 1.9, 3.1, 2.1), 0.0, 1.0);
+  const Footprint g = meshFootprint(m, {}, 1.0, kBand);
+  EXPECT_EQ(g.polygons.size(), 1u);
+  length = 0.0;
+  for (const auto& line : g.lines)
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+      length += std::hypot(line[i + 1][0] - line[i][0], line[i + 1][1] - line[i][1]);
+  EXPECT_NEAR(length, 20.0, 1e-5);
+}
+
 TEST(Footprint, SheetsOnAnAreasOutlineAddNoLines) {
   // A closed prism whose top lies above the band: its side faces project onto its outline.
   const Footprint f = meshFootprint(prism(kL, 0.0, 2.5, 3), {}, 1.0, kBand);

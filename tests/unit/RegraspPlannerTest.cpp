@@ -51,6 +51,7 @@ struct SceneCase {
   const char* scene;
   int min_regrasps;
   int max_regrasps;
+  const char* boxes = nullptr;  ///< for a mesh twin: the scene with the same walls as boxes
 };
 
 void PrintTo(const SceneCase& c, std::ostream* os) {
@@ -66,17 +67,45 @@ TEST_P(ReferenceScenes, SolvedPlansAreValidAndRegraspWhereNeeded) {
   EXPECT_TRUE(out.report.valid()) << out.report.violation->describe();
   EXPECT_GE(out.plan.regrasps(), c.min_regrasps);
   EXPECT_LE(out.plan.regrasps(), c.max_regrasps);
+  if (c.boxes == nullptr) return;
+  // The twin's plan is valid among the same walls written as boxes, too.
+  const Scene boxes = loadScene(test::sourceFile("scenes/" + std::string(c.boxes) + ".json"));
+  const PlanReport report = validatePlan(boxes, CollisionWorld(boxes), out.plan);
+  EXPECT_TRUE(report.valid()) << report.violation->describe();
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, ReferenceScenes,
-                         ::testing::Combine(::testing::Values(SceneCase{"open_room", 0, 0},
-                                                              SceneCase{"one_passage", 1, 100},
-                                                              SceneCase{"two_passages", 2, 100}),
-                                            ::testing::Values(1, 2, 3)),
-                         [](const auto& info) {
-                           return std::string(std::get<0>(info.param).scene) + "_seed" +
-                                  std::to_string(std::get<1>(info.param));
-                         });
+// The mesh twins (the same walls as one OBJ each, as one room OBJ with a floor slab, and as
+// OBJs authored in a turned frame) plan like the box scenes: the regrasp ranges are those of
+// the box scenes over 50 seeds (docs/benchmarks.md).
+INSTANTIATE_TEST_SUITE_P(
+    Seeds, ReferenceScenes,
+    ::testing::Combine(::testing::Values(SceneCase{"open_room", 0, 0},
+                                         SceneCase{"one_passage", 1, 2},
+                                         SceneCase{"one_passage_walls", 1, 2, "one_passage"},
+                                         SceneCase{"one_passage_room", 1, 2, "one_passage"},
+                                         SceneCase{"one_passage_turned", 1, 2, "one_passage"},
+                                         SceneCase{"two_passages", 2, 4},
+                                         SceneCase{"two_passages_walls", 2, 4, "two_passages"},
+                                         SceneCase{"two_passages_room", 2, 4, "two_passages"},
+                                         SceneCase{"two_passages_turned", 2, 4, "two_passages"}),
+                       ::testing::Values(1, 2, 3)),
+    [](const auto& info) {
+      return std::string(std::get<0>(info.param).scene) + "_seed" +
+             std::to_string(std::get<1>(info.param));
+    });
+
+TEST(RegraspPlanner, WallsWrittenInATurnedFrameGiveTheSamePlanAsBoxes) {
+  // One OBJ per wall, authored in centimetres in a frame turned from the wall, posed back: the
+  // same footprints as the boxes to the micrometre, so the same plan.
+  for (const char* name : {"one_passage", "two_passages"}) {
+    const Outcome boxes = plan(name, 2);
+    const Outcome meshes = plan(std::string(name) + "_turned", 2);
+    ASSERT_EQ(boxes.plan.status, PlanStatus::Solved);
+    EXPECT_EQ(planToText(boxes.plan).substr(planToText(boxes.plan).find("\"segments\"")),
+              planToText(meshes.plan).substr(planToText(meshes.plan).find("\"segments\"")))
+        << name;
+  }
+}
 
 TEST(RegraspPlanner, SameSeedGivesIdenticalPlanAndTrace) {
   const Outcome a = plan("one_passage", 5);

@@ -217,8 +217,24 @@ TEST(WalkRoadmap, SameSeedSameRoadmapAndWalk) {
   const double length = walkLength(one);
   EXPECT_GT(length, 0.0);
   EXPECT_EQ(length, walkLength(two));
-  // Another seed is another roadmap: the comparison above can fail.
-  EXPECT_NE(other.roadmap->roadmap().node(0).q, r1.node(0).q);
+  // Another seed is another roadmap (past the door nodes, which every seed shares): the
+  // comparison above can fail.
+  EXPECT_NE(other.roadmap->roadmap().node(299).q, r1.node(299).q);
+}
+
+TEST(WalkRoadmap, EveryDoorGetsANodeFacingThrough) {
+  // two_passages' doors, between the walls' ends: x = 3.5, 4.5, 9 and 10 at y = 3.6, 5.2, 4.4
+  // and 6.0; each 0.75 m wide for a robot 0.62 m across.
+  const Walker w("scenes/two_passages.json", 3, 40);
+  const Roadmap& r = w.roadmap->roadmap();
+  for (const auto& [x, y] : {std::pair{3.5, 3.6}, {4.5, 5.2}, {9.0, 4.4}, {10.0, 6.0}}) {
+    bool found = false;
+    for (int i = 0; i < r.nodeCount(); ++i) {
+      const Pose2& q = r.node(i).q;
+      found = found || (std::hypot(q.x - x, q.y - y) < 0.01 && std::abs(std::sin(q.yaw)) < 1e-6);
+    }
+    EXPECT_TRUE(found) << "no node facing through the door at " << x << ", " << y;
+  }
 }
 
 // Every edge's two paths join its nodes exactly where they are, and are free of the obstacles.
