@@ -86,13 +86,6 @@ double pointRectDistance(double x, double y, const Pose2& centre, double hx, dou
   return std::hypot(std::max(std::abs(local.x) - hx, 0.0), std::max(std::abs(local.y) - hy, 0.0));
 }
 
-std::pair<std::array<double, 2>, std::array<double, 2>> rectClosestPoints(const FloorRect& a,
-                                                                          const FloorRect& b) {
-  std::array<double, 2> pa{}, pb{};
-  closestCornerPair(a, b, pa, pb);
-  return {pa, pb};
-}
-
 bool rectsOverlap(const FloorRect& a, const FloorRect& b) {
   return !separatedByAxesOf(a, b) && !separatedByAxesOf(b, a);
 }

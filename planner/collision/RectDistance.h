@@ -1,7 +1,6 @@
 #pragma once
 
 #include <array>
-#include <utility>
 
 #include "geometry/Pose2.h"
 
@@ -24,11 +23,6 @@ double rectDistance(const FloorRect& a, const FloorRect& b);
 
 /// Distance from a point to a rectangle given by centre pose and half sizes; 0 inside.
 double pointRectDistance(double x, double y, const Pose2& centre, double hx, double hy);
-
-/// The closest points of two disjoint rectangles (a's, then b's); both the same point when they
-/// touch or overlap (then meaningless).
-std::pair<std::array<double, 2>, std::array<double, 2>> rectClosestPoints(const FloorRect& a,
-                                                                          const FloorRect& b);
 
 /// True when the rectangles overlap or touch (separating axes).
 bool rectsOverlap(const FloorRect& a, const FloorRect& b);

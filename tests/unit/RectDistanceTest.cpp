@@ -55,14 +55,5 @@ TEST(RectDistance, SimpleCases) {
   EXPECT_TRUE(rectsOverlap(a, FloorRect::make({0.5, 0.5, 1.0}, 0.1, 0.1)));  // inside
 }
 
-TEST(RectDistance, ClosestPointsSpanTheGap) {
-  const FloorRect a = FloorRect::make({0, 0, 0}, 2, 2);
-  const FloorRect b = FloorRect::make({0, 3, 0}, 4, 2);
-  const auto [p, q] = rectClosestPoints(a, b);
-  EXPECT_NEAR(p[1], 1.0, 1e-12);
-  EXPECT_NEAR(q[1], 2.0, 1e-12);
-  EXPECT_NEAR(std::hypot(q[0] - p[0], q[1] - p[1]), rectDistance(a, b), 1e-12);
-}
-
 }  // namespace
 }  // namespace pivot
