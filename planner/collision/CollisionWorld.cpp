@@ -61,38 +61,34 @@ struct CollisionWorld::Impl {
   HeightBand band;
 
   // The obstacles in 3D, made on the first 3D query: a mesh's BVH takes longer to build than
-  // its footprint, and planning never needs it. Meshes wait here until then.
-  struct Pending {
-    std::size_t footprint;
-    MeshObstacle mesh;
-    std::shared_ptr<const TriangleMesh> triangles;
+  // its footprint, and planning never needs it. What they are made of waits here until then,
+  // one per footprint (a box, or a mesh and its placement).
+  struct Source {
+    BoxObstacle box;
+    std::shared_ptr<const TriangleMesh> mesh;  ///< null for a box
+    MeshObstacle placement;
   };
-  std::vector<BoxObstacle> boxes;  // boxes and walls, with the footprint they belong to
-  std::vector<std::size_t> boxFootprint;
-  std::vector<Pending> meshes;
+  std::vector<Source> sources;
   mutable std::vector<StaticObject> solids;
   mutable bool solidsBuilt = false;
 
   void buildSolids() const {
     if (solidsBuilt) return;
     solidsBuilt = true;
-    // In scene order, the bounds last, as the names are reported.
-    std::vector<std::pair<std::size_t, std::unique_ptr<fcl::CollisionObjectd>>> made;
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-      const BoxObstacle& b = boxes[i];
-      if (b.height <= band.floor) continue;
-      auto object =
-          std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(b.sx, b.sy, b.height),
-                                                  prismTransform({b.cx, b.cy, b.yaw}, b.height));
-      object->computeAABB();
-      made.emplace_back(boxFootprint[i], std::move(object));
+    for (std::size_t f = 0; f < sources.size(); ++f) {
+      const Source& s = sources[f];
+      std::unique_ptr<fcl::CollisionObjectd> object;
+      if (s.mesh) {
+        object = meshObject(*s.mesh, s.placement, band.floor);
+      } else if (s.box.height > band.floor) {
+        const BoxObstacle& b = s.box;
+        object = std::make_unique<fcl::CollisionObjectd>(
+            std::make_shared<fcl::Boxd>(b.sx, b.sy, b.height),
+            prismTransform({b.cx, b.cy, b.yaw}, b.height));
+        object->computeAABB();
+      }
+      if (object) solids.push_back({names[f], std::move(object)});
     }
-    for (const Pending& p : meshes)
-      if (auto object = meshObject(*p.triangles, p.mesh, band.floor))
-        made.emplace_back(p.footprint, std::move(object));
-    std::stable_sort(made.begin(), made.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (auto& [f, object] : made) solids.push_back({names[f], std::move(object)});
   }
 };
 
@@ -103,8 +99,7 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     impl_->names.push_back(obstacle.name);
     if (const auto* b = std::get_if<BoxObstacle>(&obstacle.shape)) {
       impl_->footprints.push_back(boxFootprint(*b, impl_->band));
-      impl_->boxes.push_back(*b);
-      impl_->boxFootprint.push_back(i);
+      impl_->sources.push_back({*b, nullptr, {}});
       continue;
     }
     const auto& m = std::get<MeshObstacle>(obstacle.shape);
@@ -117,11 +112,10 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
       throw InputError(where + e.what());
     }
     impl_->footprints.push_back(meshFootprint(*mesh, m.pose, m.scale, impl_->band));
-    impl_->meshes.push_back({i, m, std::move(mesh)});
+    impl_->sources.push_back({{}, std::move(mesh), m});
   }
   for (const BoxObstacle& wall : boundsWalls(scene.bounds)) {
-    impl_->boxes.push_back(wall);
-    impl_->boxFootprint.push_back(impl_->footprints.size());
+    impl_->sources.push_back({wall, nullptr, {}});
     impl_->names.push_back(kBoundsName);
     impl_->footprints.push_back(rectangleFootprint({wall.cx, wall.cy, wall.yaw}, wall.sx, wall.sy));
   }
@@ -134,9 +128,6 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 const std::vector<Footprint>& CollisionWorld::footprints() const {
   return impl_->footprints;
-}
-const std::string& CollisionWorld::footprintName(std::size_t i) const {
-  return impl_->names[i];
 }
 const FootprintIndex& CollisionWorld::footprintIndex() const {
   return impl_->index;

@@ -53,8 +53,6 @@ class CollisionWorld {
 
   /// Each obstacle's footprint in scene order, then the four walls around the bounds.
   const std::vector<Footprint>& footprints() const;
-  /// The name of footprint `i` (an obstacle's, or "bounds").
-  const std::string& footprintName(std::size_t i) const;
   /// All footprints' edges, for planar geometry such as the passages between obstacles.
   const FootprintIndex& footprintIndex() const;
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <numeric>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "collision/FootprintIndex.h"
 
@@ -176,14 +177,14 @@ Paths crossSection(const std::vector<Vertex3>& v, const std::vector<std::array<i
   }
   // Each mesh edge joins at most two cuts on a closed, manifold mesh.
   std::unordered_map<std::uint64_t, std::array<int, 2>> at;
-  std::unordered_map<std::uint64_t, bool> crowded;
+  std::unordered_set<std::uint64_t> crowded;  // edges that join three cuts or more
   for (std::size_t c = 0; c < cuts.size(); ++c) {
     for (const std::uint64_t key : cuts[c].key) {
       auto [it, fresh] = at.try_emplace(key, std::array<int, 2>{-1, -1});
       if (fresh || it->second[1] == -1) {
         it->second[fresh ? 0 : 1] = static_cast<int>(c);
       } else {
-        crowded[key] = true;
+        crowded.insert(key);
       }
     }
   }

@@ -14,16 +14,11 @@ constexpr int kLeafSize = 4;
 constexpr double kMinCell = 0.1;
 constexpr double kMaxCells = 4.0e6;
 
-// A rectangle's frame, for taking points into its local coordinates.
-struct RectFrame {
-  double x, y, c, s, hx, hy;
-  explicit RectFrame(const FloorRect& r)
-      : x(r.pose.x), y(r.pose.y), c(r.c), s(r.s), hx(r.hx), hy(r.hy) {}
-  Point2 local(const Point2& p) const {
-    const double dx = p[0] - x, dy = p[1] - y;
-    return {c * dx + s * dy, -s * dx + c * dy};
-  }
-};
+// A point in the rectangle's own frame (centred, along its sides).
+Point2 local(const FloorRect& r, const Point2& p) {
+  const double dx = p[0] - r.pose.x, dy = p[1] - r.pose.y;
+  return {r.c * dx + r.s * dy, -r.s * dx + r.c * dy};
+}
 
 // Liang-Barsky: whether the segment ab meets the closed box [-hx, hx] x [-hy, hy].
 bool segmentMeetsBox(const Point2& a, const Point2& b, double hx, double hy) {
@@ -344,10 +339,9 @@ bool boxesOverlap(double aminX, double aminY, double amaxX, double amaxY, double
 
 }  // namespace
 
-bool FootprintIndex::meets(const FloorRect& r, int& footprint, bool all,
-                           std::vector<int>* found) const {
-  const RectFrame f(r);
-  return walk(
+int FootprintIndex::meets(const FloorRect& r, std::vector<int>* all) const {
+  int first = -1;
+  walk(
       [&](const Node& n) {
         return boxesOverlap(n.minX, n.minY, n.maxX, n.maxY, r.minX, r.minY, r.maxX, r.maxY);
       },
@@ -356,24 +350,23 @@ bool FootprintIndex::meets(const FloorRect& r, int& footprint, bool all,
         if (!boxesOverlap(std::min(e.a[0], e.b[0]), std::min(e.a[1], e.b[1]),
                           std::max(e.a[0], e.b[0]), std::max(e.a[1], e.b[1]), r.minX, r.minY,
                           r.maxX, r.maxY) ||
-            !segmentMeetsBox(f.local(e.a), f.local(e.b), f.hx, f.hy))
+            !segmentMeetsBox(local(r, e.a), local(r, e.b), r.hx, r.hy))
           return false;
-        footprint = e.footprint;
-        if (found) found->push_back(e.footprint);
-        return !all;
+        if (first < 0) first = e.footprint;
+        if (all) all->push_back(e.footprint);
+        return all == nullptr;
       });
+  return first;
 }
 
 bool FootprintIndex::overlaps(const FloorRect& r) const {
-  int footprint = -1;
-  if (meets(r, footprint, false, nullptr)) return true;
+  if (meets(r, nullptr) >= 0) return true;
   // No edge meets the rectangle: it lies wholly inside an area or wholly outside all of them.
   return inside(r.pose.x, r.pose.y);
 }
 
 double FootprintIndex::distance(const FloorRect& r, double atMost) const {
   if (nodes_.empty()) return atMost;
-  const RectFrame f(r);
   const auto gapSq = [&](double minX, double minY, double maxX, double maxY) {
     const double gx = std::max({minX - r.maxX, r.minX - maxX, 0.0});
     const double gy = std::max({minY - r.maxY, r.minY - maxY, 0.0});
@@ -388,7 +381,7 @@ double FootprintIndex::distance(const FloorRect& r, double atMost) const {
                            std::max(e.a[0], e.b[0]), std::max(e.a[1], e.b[1])) >= bestSq)
                    return false;
                  bestSq =
-                     std::min(bestSq, segmentBoxSquared(f.local(e.a), f.local(e.b), f.hx, f.hy));
+                     std::min(bestSq, segmentBoxSquared(local(r, e.a), local(r, e.b), r.hx, r.hy));
                  return bestSq <= 0.0;
                });
   if (bestSq <= 0.0 || inside(r.pose.x, r.pose.y)) return 0.0;
@@ -397,8 +390,7 @@ double FootprintIndex::distance(const FloorRect& r, double atMost) const {
 
 std::vector<int> FootprintIndex::touching(const FloorRect& r) const {
   std::vector<int> out;
-  int footprint = -1;
-  meets(r, footprint, true, &out);
+  meets(r, &out);
   std::vector<int> inside;
   containing(r.pose.x, r.pose.y, inside);
   out.insert(out.end(), inside.begin(), inside.end());
@@ -411,9 +403,6 @@ std::pair<int, double> FootprintIndex::nearestFootprint(const FloorRect& r) cons
   std::vector<int> inside;
   containing(r.pose.x, r.pose.y, inside);
   if (!inside.empty()) return {inside.front(), 0.0};
-  int footprint = -1;
-  if (meets(r, footprint, false, nullptr)) return {footprint, 0.0};
-  const RectFrame f(r);
   std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
   walk(
       [&](const Node& n) {
@@ -421,7 +410,7 @@ std::pair<int, double> FootprintIndex::nearestFootprint(const FloorRect& r) cons
       },
       [&](int id) {
         const FootprintEdge& e = edges_[static_cast<std::size_t>(id)];
-        const double d = segmentBoxDistance(f.local(e.a), f.local(e.b), f.hx, f.hy);
+        const double d = segmentBoxDistance(local(r, e.a), local(r, e.b), r.hx, r.hy);
         if (d < best.second || (d == best.second && e.footprint < best.first))
           best = {e.footprint, d};
         return false;

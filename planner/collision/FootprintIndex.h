@@ -76,9 +76,9 @@ class FootprintIndex {
   /// Footprints with the point inside one of their areas (ray crossings), ascending.
   void containing(double x, double y, std::vector<int>& out) const;
   bool insideByRay(double x, double y) const;
-  /// Whether an edge meets the rectangle; `footprint` gets the first one's. With `all`, goes on
-  /// through every edge, adding each one's footprint to `found`.
-  bool meets(const FloorRect& r, int& footprint, bool all, std::vector<int>* found) const;
+  /// The footprint of an edge that meets the rectangle, or -1. With `all`, goes on through every
+  /// such edge, adding its footprint there.
+  int meets(const FloorRect& r, std::vector<int>* all) const;
 
   std::vector<FootprintEdge> edges_;
   std::vector<int> order_;  ///< edge indices, grouped by leaf

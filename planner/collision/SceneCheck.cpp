@@ -66,9 +66,9 @@ std::vector<SceneProblem> checkScene(const Scene& scene, const CollisionWorld& w
   std::vector<SceneProblem> problems;
   checkPlacement(scene, world, "start", scene.start, problems);
   checkPlacement(scene, world, "goal", scene.goal, problems);
+  const HeightBand band = planningBand(scene);
   for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
     if (!world.footprints()[i].empty()) continue;
-    const HeightBand band = planningBand(scene);
     char buf[160];
     std::snprintf(buf, sizeof buf,
                   "' has no footprint: none of it lies between %g m (floor) and %g m (the "
