@@ -66,16 +66,29 @@ __int128 doubledArea(const Path& p) {
   return sum;
 }
 
-// A polygon whose area is less than `units` times its longest chord is a sliver seen edge-on
-// (an upright face, or one rounded off its line): it covers no floor worth having.
-bool thinnerThan(const Path& p, __int128 area, double units) {
-  double longest = 0.0;
+// The two points of a polygon farthest apart: a sliver's ends.
+std::pair<IntPoint, IntPoint> farthestPair(const Path& p) {
+  std::pair<IntPoint, IntPoint> ends{p[0], p[0]};
+  double longest = -1.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t j = i + 1; j < p.size(); ++j)
-      longest = std::max(longest, std::hypot(static_cast<double>(p[i].X - p[j].X),
-                                             static_cast<double>(p[i].Y - p[j].Y)));
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      const double d =
+          std::hypot(static_cast<double>(p[i].X - p[j].X), static_cast<double>(p[i].Y - p[j].Y));
+      if (d > longest) {
+        longest = d;
+        ends = {p[i], p[j]};
+      }
+    }
+  return ends;
+}
+
+// A polygon whose area is less than `units` times its chord between `ends` is a sliver seen
+// edge-on (an upright face, or one rounded off its line): it covers no floor worth having.
+bool thinnerThan(__int128 area, const std::pair<IntPoint, IntPoint>& ends, double units) {
+  const double chord = std::hypot(static_cast<double>(ends.first.X - ends.second.X),
+                                  static_cast<double>(ends.first.Y - ends.second.Y));
   const double a = static_cast<double>(area < 0 ? -area : area) / 2.0;
-  return a <= units * longest;
+  return a <= units * chord;
 }
 
 bool lexLess(const IntPoint& a, const IntPoint& b) {
@@ -377,9 +390,9 @@ Footprint meshFootprint(const TriangleMesh& mesh, const Pose2& pose, double scal
     while (p.size() > 1 && p.back() == p.front()) p.pop_back();
     if (p.size() < 2) continue;  // a point
     const __int128 area = doubledArea(p);
-    if (thinnerThan(p, area, kThinUnits)) {
-      const auto [a, b] = std::minmax_element(p.begin(), p.end(), lexLess);
-      segments.push_back({*a, *b});
+    const std::pair<IntPoint, IntPoint> ends = farthestPair(p);
+    if (thinnerThan(area, ends, kThinUnits)) {
+      segments.push_back(ends);
       continue;
     }
     if (area < 0) std::reverse(p.begin(), p.end());

@@ -190,6 +190,20 @@ TEST(Footprint, RoomOfSheetsJoinedAtTheCornersLeavesItsFloorFree) {
   EXPECT_NEAR(length, 20.0, 1e-5);
 }
 
+TEST(Footprint, SliverRoundedOffItsLineKeepsItsWholeLength) {
+  // An upright triangle along y whose middle vertex rounds 1 µm off the line through the others:
+  // a sliver 2 m long, kept whole as a line (its ends are the points farthest apart, not the
+  // lowest and highest by x).
+  TriangleMesh m;
+  m.vertices = {{1.0000004, 0.0, 0.1}, {1.0000006, 1.0, 0.6}, {1.0000004, 2.0, 1.1}};
+  m.triangles = {{0, 1, 2}};
+  const Footprint f = meshFootprint(m, {}, 1.0, kBand);
+  EXPECT_TRUE(f.polygons.empty());
+  ASSERT_EQ(f.lines.size(), 1u);
+  const auto& l = f.lines[0];
+  EXPECT_NEAR(std::hypot(l.back()[0] - l.front()[0], l.back()[1] - l.front()[1]), 2.0, 1e-5);
+}
+
 TEST(Footprint, SheetsOnAnAreasOutlineAddNoLines) {
   // A closed prism whose top lies above the band: its side faces project onto its outline.
   const Footprint f = meshFootprint(prism(kL, 0.0, 2.5, 3), {}, 1.0, kBand);
