@@ -4,8 +4,8 @@
 #include "DrawList.h"
 #include "Layers.h"
 #include "Status.h"
-#include "plan/Plan.h"
 #include "collision/Footprint.h"
+#include "plan/Plan.h"
 #include "plan/PlanPlayback.h"
 #include "scene/Scene.h"
 
