@@ -86,16 +86,21 @@ WalkRoadmap::WalkRoadmap(const Scene& scene, const CollisionWorld& world,
   const Rect r = walkingFootprint(scene.robot);
   room_ = walker_.radius - std::min(r.sx, r.sy) / 2.0 + kRoomMargin;
   // The doors of the scene, from the obstacles' footprints: gaps the robot fits through facing
-  // along them. Each goes in first, facing through, so no seed misses a door.
+  // along them. Each goes in first, facing through, so no seed misses a door; facing both
+  // ways, since the robot is not symmetric front to back (its knees) and the room to turn
+  // found straight ahead of a door pose may not be found straight behind the flipped one.
   if (settings_.door_nodes) {
     const double width = std::max(r.sx, r.sy);
     for (const Pose2& g : passageGaps(world.footprintIndex(), width, 2.0 * width))
       for (const double turn : {0.0, std::numbers::pi / 2.0}) {
-        const Pose2 door{g.x, g.y, wrapAngle(g.yaw + turn)};
-        if (!world.collides(walker_, door)) {
+        bool free = false;
+        for (const double flip : {0.0, std::numbers::pi}) {
+          const Pose2 door{g.x, g.y, wrapAngle(g.yaw + turn + flip)};
+          if (world.collides(walker_, door)) continue;
           doors_.push_back(door);
-          break;
+          free = true;
         }
+        if (free) break;
       }
   }
 }

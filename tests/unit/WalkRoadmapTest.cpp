@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <optional>
 
 #include "TestFiles.h"
@@ -225,16 +226,34 @@ TEST(WalkRoadmap, SameSeedSameRoadmapAndWalk) {
 TEST(WalkRoadmap, EveryDoorGetsANodeFacingThrough) {
   // two_passages' doors, between the walls' ends: x = 3.5, 4.5, 9 and 10 at y = 3.6, 5.2, 4.4
   // and 6.0; each 0.75 m wide for a robot 0.62 m across.
+  // The robot is not symmetric front to back, so each door has a node facing each way.
   const Walker w("scenes/two_passages.json", 3, 40);
   const Roadmap& r = w.roadmap->roadmap();
   for (const auto& [x, y] : {std::pair{3.5, 3.6}, {4.5, 5.2}, {9.0, 4.4}, {10.0, 6.0}}) {
-    bool found = false;
+    bool east = false, west = false;
     for (int i = 0; i < r.nodeCount(); ++i) {
       const Pose2& q = r.node(i).q;
-      found = found || (std::hypot(q.x - x, q.y - y) < 0.01 && std::abs(std::sin(q.yaw)) < 1e-6);
+      if (std::hypot(q.x - x, q.y - y) > 0.01 || std::abs(std::sin(q.yaw)) > 1e-6) continue;
+      (std::cos(q.yaw) > 0.0 ? east : west) = true;
     }
-    EXPECT_TRUE(found) << "no node facing through the door at " << x << ", " << y;
+    EXPECT_TRUE(east) << "no node facing east through the door at " << x << ", " << y;
+    EXPECT_TRUE(west) << "no node facing west through the door at " << x << ", " << y;
   }
+}
+
+// two_passages_room, seed 50: the box stands in slot b (x = 9, y 2.22..2.78), pushed from the
+// west as far as the robot can follow it. The walk to its east side goes through door b
+// (9, 4.4), the 0.8 m corridor behind it and door b2 (10, 6). With a single node per door the
+// corridor got no pose behind door b, and no regrasp at slot b could be planned.
+TEST(WalkRoadmap, WalksRoundSlotBThroughTheCorridorInTheRoomMesh) {
+  const Walker w("scenes/two_passages_room.json", 50, 600);
+  const Pose2 box{9.28, 2.5, 0.0};
+  const PrismPart part = objectPrismAt(w.scene, box);
+  const std::optional<PlanarPath> walk =
+      w.roadmap->query({box.x - 0.58, 2.5, 0.0}, {box.x + 0.58, 2.5, std::numbers::pi}, part);
+  ASSERT_TRUE(walk.has_value());
+  EXPECT_TRUE(independentlyValid(w.scene, *walk, part));
+  EXPECT_TRUE(crosses(*walk, 9.0, 4.025, 4.775)) << "not through door b";
 }
 
 // Every edge's two paths join its nodes exactly where they are, and are free of the obstacles.
