@@ -2,6 +2,7 @@ add_executable(pivot
   main.cpp
   SceneLoading.cpp
   SceneSummary.cpp
+  OptionChecks.cpp
   PlannerOptions.cpp
   commands/BenchCommand.cpp
   commands/CheckCommand.cpp
@@ -18,6 +19,7 @@ add_executable(pivot
   commands/PlanCommand.cpp
   commands/RenderCommand.cpp
   commands/SteerCommand.cpp
+  commands/SteerLine.cpp
   commands/ValidateCommand.cpp
 )
 target_include_directories(pivot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,10 @@
 #include "PlannerOptions.h"
 
+#include <cstdint>
+#include <limits>
+
+#include "OptionChecks.h"
+
 namespace pivot::app {
 
 PlannerMethod parseMethod(const std::string& name) {
@@ -9,10 +14,12 @@ PlannerMethod parseMethod(const std::string& name) {
 }
 
 void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
-  if (withSeed) app.add_option("--seed", seed, "random seed (default: the scene's planner.seed)");
+  if (withSeed)
+    app.add_option("--seed", seed, "random seed (default: the scene's planner.seed)")
+        ->check(integerIn(0, std::numeric_limits<std::uint64_t>::max()));
   app.add_option("--time-limit", time_limit_s,
                  "seconds (default: the scene's planner.time_limit_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveUpTo(86400.0));
   app.add_option("--planner", method,
                  "full: visibility PRM, multiplexing, diffusion; diffusion-only: no visibility "
                  "preprocessing; prm-only: no diffusion")
@@ -22,7 +29,7 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
   app.add_option(
          "--visibility-stop", visibility_stop,
          "the visibility PRM stops after this many samples in a row add no guard (default 200)")
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, 1000000000));
 }
 
 RegraspSettings PlannerOptions::settingsFor(const Scene& scene) const {

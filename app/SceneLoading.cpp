@@ -26,6 +26,13 @@ std::optional<LoadedScene> loadCheckedScene(const std::filesystem::path& file, s
   }
 }
 
+void warnIfOtherScene(const std::string& file, const std::string& madeFor, const Scene& scene,
+                      std::ostream& err) {
+  if (madeFor != scene.name)
+    err << "warning: " << file << " was made for the scene '" << madeFor << "', not '" << scene.name
+        << "'\n";
+}
+
 std::filesystem::path findProjectFile(const std::filesystem::path& file) {
   std::error_code ec;
   if (file.is_absolute() || std::filesystem::exists(file, ec)) return file;

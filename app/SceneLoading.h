@@ -21,6 +21,11 @@ struct LoadedScene {
 std::optional<LoadedScene> loadCheckedScene(const std::filesystem::path& file, std::ostream& err,
                                             bool quiet = false);
 
+/// Warns on `err` when `file` (a plan or a trace) says it was made for a scene of another name
+/// than `scene`'s: it may still fit (a renamed scene), so this is not an error.
+void warnIfOtherScene(const std::string& file, const std::string& madeFor, const Scene& scene,
+                      std::ostream& err);
+
 /// Finds a file of the project (a reference scene, an asset): as given, else in the source tree
 /// this executable was built from.
 std::filesystem::path findProjectFile(const std::filesystem::path& file);

@@ -1,6 +1,7 @@
 # The planning library: no OpenGL, no window, no printing, no global state.
 add_library(pivot_planner
   geometry/PlanarPath.cpp
+  scene/AtomicFile.cpp
   scene/JsonReader.cpp
   scene/Scene.cpp
   scene/SceneJson.cpp

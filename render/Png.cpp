@@ -1,20 +1,28 @@
 #include "Png.h"
 
-#include <cerrno>
 #include <csetjmp>
-#include <cstdio>
-#include <cstring>
-#include <system_error>
+#include <string>
 #include <vector>
 
 #include <png.h>
 
+#include "scene/AtomicFile.h"
+#include "scene/JsonReader.h"
+
 namespace pivot::render {
 namespace {
 
+// libpng writes through this into the bytes the file gets.
+void appendBytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+  out->append(reinterpret_cast<const char*>(data), length);
+}
+
+void noFlush(png_structp) {}
+
 // libpng reports errors by longjmp; this function keeps only trivially destructible locals
 // between setjmp and the calls that may jump, so the jump skips no destructor.
-bool encode(std::FILE* f, const Image& image, png_bytep* rows) {
+bool encode(std::string* out, const Image& image, png_bytep* rows) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (png == nullptr) return false;
   png_infop info = png_create_info_struct(png);
@@ -26,7 +34,7 @@ bool encode(std::FILE* f, const Image& image, png_bytep* rows) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, f);
+  png_set_write_fn(png, out, appendBytes, noFlush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
                static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -44,28 +52,17 @@ Status writePng(const Image& image, const std::filesystem::path& file) {
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
     return Status::failed(file.string() + ": cannot write an empty or inconsistent image");
 
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr)
-    return Status::failed(file.string() + ": cannot write: " + std::strerror(errno));
-
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y)
     rows[static_cast<std::size_t>(y)] =
         const_cast<png_bytep>(image.rgba.data() + static_cast<std::size_t>(y) * image.width * 4);
-  const bool encoded = encode(f, image, rows.data());
-  const bool closed = std::fclose(f) == 0;
-  std::error_code ec;
-  if (!encoded || !closed) {
-    std::filesystem::remove(tmp, ec);
-    return Status::failed(file.string() + ": cannot write the PNG data");
-  }
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(tmp, ec);
-    return Status::failed(file.string() + ": cannot write: " + why);
+  std::string bytes;
+  if (!encode(&bytes, image, rows.data()))
+    return Status::failed(file.string() + ": cannot encode the PNG data");
+  try {
+    writeFileAtomically(file, bytes);
+  } catch (const InputError& e) {
+    return Status::failed(e.what());
   }
   return Status::success();
 }

@@ -1,8 +1,10 @@
 #include "RoadmapGeometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "Palette.h"
+#include "scene/InputLimits.h"
 #include "steering/ReedsShepp.h"
 #include "steering/WalkingSteering.h"
 
@@ -78,6 +80,9 @@ bool samePose(const Pose2& a, const Pose2& b) {
 }  // namespace
 
 std::vector<Pose2> sampleCurve(const PlanarPath& path, double maxTurn) {
+  // However long the curve and tight its turns (a file may say anything), a bounded drawing.
+  const int budget =
+      std::max(1, limits::kCurvePoints / std::max(1, static_cast<int>(path.pieces().size())));
   std::vector<Pose2> out{path.start()};
   double s0 = 0.0;
   for (std::size_t i = 0; i < path.pieces().size(); ++i) {
@@ -85,7 +90,8 @@ std::vector<Pose2> sampleCurve(const PlanarPath& path, double maxTurn) {
     const double s1 = path.pieceEnd(i);
     int steps = 1;
     if (p.kind == PathPiece::Kind::Left || p.kind == PathPiece::Kind::Right)
-      steps = std::max(1, static_cast<int>(std::ceil(p.length / path.radius() / maxTurn)));
+      steps = static_cast<int>(std::clamp(std::ceil(p.length / path.radius() / maxTurn), 1.0,
+                                          static_cast<double>(budget)));
     for (int k = 1; k <= steps; ++k) out.push_back(path.at(s0 + (s1 - s0) * k / steps));
     s0 = s1;
   }

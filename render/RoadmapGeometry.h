@@ -13,7 +13,7 @@
 namespace pivot::render {
 
 /// Points along a planar path, close enough that arcs look round: straight pieces in one step,
-/// arcs every `maxTurn` radians of heading.
+/// arcs every `maxTurn` radians of heading; at most limits::kCurvePoints points in all.
 std::vector<Pose2> sampleCurve(const PlanarPath& path, double maxTurn = 0.3);
 
 /// The drawing of one roadmap, grown event by event: every node a marker and every edge the

@@ -12,6 +12,7 @@ add_executable(pivot_unit_tests
   unit/WalkingSteeringTest.cpp
   unit/SceneJsonTest.cpp
   unit/SceneErrorTest.cpp
+  unit/HostileInputTest.cpp
   unit/CollisionWorldTest.cpp
   unit/FootprintTest.cpp
   unit/RectDistanceTest.cpp

@@ -13,10 +13,12 @@
 #include <thread>
 
 #include "Command.h"
+#include "OptionChecks.h"
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
 #include "optimize/PlanningRun.h"
 #include "plan/PlanValidator.h"
+#include "scene/AtomicFile.h"
 #include "scene/JsonReader.h"
 
 namespace pivot::app {
@@ -201,6 +203,13 @@ std::string omplLog(const std::vector<SceneBench>& benches, const BenchArgs& arg
 }
 
 int runBench(const BenchArgs& args) {
+  try {
+    if (!args.json.empty()) checkWritable(args.json);
+    if (!args.omplLog.empty()) checkWritable(args.omplLog);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  }
   std::vector<LoadedScene> scenes;
   for (const std::string& file : args.scenes) {
     auto loaded = loadCheckedScene(file, std::cerr, true);
@@ -271,7 +280,7 @@ int runBench(const BenchArgs& args) {
         list.push_back({{"scene", b.name}, {"summary", summaryJson(b)}, {"runs", runs}});
       }
       doc["scenes"] = list;
-      writeFileAtomically(args.json, doc.dump(1) + "\n");
+      writeFileAtomically(args.json, dumpJson(doc, 1) + "\n");
     }
     if (!args.omplLog.empty())
       writeFileAtomically(args.omplLog, omplLog(benches, args, lastSettings, started, total));
@@ -296,10 +305,10 @@ void addBenchCommand(CLI::App& app, CommandRun& run) {
   sub->add_option("SCENE", args->scenes, "pivot-scene/1 files")->required();
   sub->add_option("--runs", args->runs, "seeds 1..N per scene")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, 1000000));
   sub->add_option("--threads", args->threads, "runs in parallel")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, 256));
   args->planner.addTo(*sub, false);
   sub->add_option("--json", args->json, "write every run and the summaries as JSON here");
   sub->add_option(

@@ -3,6 +3,7 @@
 #include <regex>
 
 #include "Command.h"
+#include "OptionChecks.h"
 #include "SceneLoading.h"
 #include "gui/GuiRunners.h"
 
@@ -66,7 +67,7 @@ void addGuiCommand(CLI::App& app, CommandRun& run) {
   sub->add_option("--size", args->size, "window size WxH in pixels")->capture_default_str();
   sub->add_option("--frames", args->frames,
                   "quit after this many frames (0: when the user quits); for smoke tests")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integerIn(0, 1000000000));
   sub->callback([&run, args] { run = [args] { return runGui(*args); }; });
 }
 

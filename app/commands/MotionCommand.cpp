@@ -3,11 +3,14 @@
 #include <memory>
 
 #include "Command.h"
+#include "OptionChecks.h"
 #include "SceneLoading.h"
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
+#include "plan/PlanValidator.h"
 #include "robot/RobotModel.h"
+#include "scene/AtomicFile.h"
 #include "scene/SceneJson.h"
 
 namespace pivot::app {
@@ -30,6 +33,7 @@ int runMotion(const MotionArgs& args) {
   Plan plan;
   std::optional<RobotModel> model;
   try {
+    checkWritable(args.out);
     plan = loadPlan(args.plan);
     const auto urdf = resolveScenePath(scene, scene.robot.model);
     if (!urdf)
@@ -38,6 +42,14 @@ int runMotion(const MotionArgs& args) {
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;
+  }
+
+  warnIfOtherScene(args.plan, plan.scene, scene, std::cerr);
+  // The motion generator trusts its plan: what the validator refuses never reaches it.
+  if (const PlanReport report = validatePlan(scene, loaded->world, plan); !report.valid()) {
+    std::cout << args.plan << ": cannot be executed: not valid: " << report.violation->describe()
+              << "\n";
+    return kNotSolved;
   }
 
   MotionSettings settings;
@@ -84,12 +96,11 @@ void addMotionCommand(CLI::App& app, CommandRun& run) {
   CLI::App* sub = app.add_subcommand(
       "motion",
       "Turn a plan into HRP-2's whole-body motion (exit 0 written, 1 the plan cannot be "
-      "executed, 2 bad input)");
+      "executed, `pivot validate` refusing it included, 2 bad input)");
   sub->add_option("SCENE", args->scene, "pivot-scene/1 file")->required();
   sub->add_option("PLAN", args->plan, "pivot-plan/1 file, solved")->required();
   sub->add_option("--out", args->out, "pivot-motion/1 file to write")->required();
-  sub->add_option("--dt", args->dt, "frame period, s (default 0.01)")
-      ->check(CLI::Range(0.001, 0.1));
+  sub->add_option("--dt", args->dt, "frame period, s (default 0.01)")->check(numberIn(0.001, 0.1));
   sub->add_flag("--no-timings", args->no_timings,
                 "leave the generation time out of the file, so two runs give identical files");
   sub->add_flag("--allow-contacts", args->allow_contacts,

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "optimize/PlanningRun.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
+#include "scene/AtomicFile.h"
 #include "trace/TraceJson.h"
 
 namespace pivot::app {
@@ -40,12 +42,35 @@ void dropTimings(Plan& plan) {
   plan.stats.erase("phase_time_s");
 }
 
+// The default plan file: the scene's name made into a file name in the working folder, so a
+// name like "../x" or "/etc/y" cannot choose where the plan goes.
+std::string defaultPlanFile(const std::string& sceneName) {
+  std::string name;
+  for (const char c : sceneName) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '_' || c == '-' || (c == '.' && !name.empty());
+    name += plain ? c : '_';
+  }
+  if (name.size() > 100) name.resize(100);
+  return (name.empty() ? std::string("scene") : name) + ".plan.json";
+}
+
 int runPlan(const PlanArgs& args) {
+  // The time limit counts from here: reading the scene and building its world count too.
+  const auto started = std::chrono::steady_clock::now();
   auto loaded = loadCheckedScene(args.scene, std::cerr, args.quiet);
   if (!loaded) return kBadInput;
   const Scene& scene = loaded->scene;
-  const RegraspSettings settings = args.planner.settingsFor(scene);
-  const std::string out = args.out.empty() ? scene.name + ".plan.json" : args.out;
+  RegraspSettings settings = args.planner.settingsFor(scene);
+  settings.clock_start = started;
+  const std::string out = args.out.empty() ? defaultPlanFile(scene.name) : args.out;
+  try {
+    checkWritable(out);
+    if (!args.trace.empty()) checkWritable(args.trace);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  }
 
   const bool showProgress = !args.quiet && ::isatty(STDERR_FILENO);
   RegraspPlanner planner(scene, settings);
@@ -90,7 +115,9 @@ void addPlanCommand(CLI::App& app, CommandRun& run) {
       "plan",
       "Plan the box's pivoting path with regrasps (exit 0 solved, 1 not solved, 2 bad input)");
   sub->add_option("SCENE", args->scene, "pivot-scene/1 file")->required();
-  sub->add_option("--out", args->out, "plan file to write (default: <scene name>.plan.json)");
+  sub->add_option("--out", args->out,
+                  "plan file to write (default: <scene name>.plan.json in the working folder, "
+                  "characters other than letters, digits, '_', '-' and '.' made '_')");
   sub->add_option("--trace", args->trace, "also write the planner's trace (pivot-trace/1) here");
   args->planner.addTo(*sub, true);
   sub->add_flag("--quiet", args->quiet, "no progress and no warnings on standard error");

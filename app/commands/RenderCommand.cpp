@@ -11,12 +11,14 @@
 #include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanPlayback.h"
+#include "plan/PlanValidator.h"
 #include "render/EglContext.h"
 #include "render/OrbitCamera.h"
 #include "render/Png.h"
 #include "render/RobotGeometry.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
+#include "scene/AtomicFile.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceJson.h"
 #include "trace/TraceReplay.h"
@@ -121,6 +123,7 @@ int runRender(const RenderArgs& args) {
   std::optional<TraceFile> trace;
   std::optional<Motion> motion;
   try {
+    checkWritable(args.out);
     if (!args.plan.empty()) plan = loadPlan(args.plan);
     if (!args.trace.empty()) trace = loadTrace(args.trace);
     if (!args.motion.empty()) motion = loadMotion(args.motion);
@@ -128,6 +131,14 @@ int runRender(const RenderArgs& args) {
     std::cerr << e.what() << "\n";
     return kBadInput;
   }
+  if (plan) {
+    warnIfOtherScene(args.plan, plan->scene, scene, std::cerr);
+    if (const std::optional<std::string> why = planMismatch(scene, *plan)) {
+      std::cerr << "pivot render: " << args.plan << ": " << *why << "\n";
+      return kBadInput;
+    }
+  }
+  if (trace) warnIfOtherScene(args.trace, trace->header.scene, scene, std::cerr);
   if (motion) {
     if (motion->frames.empty()) {
       std::cerr << "pivot render: " << args.motion << ": the motion has no frames\n";

@@ -1,11 +1,10 @@
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "Command.h"
+#include "SteerLine.h"
 #include "steering/ReedsShepp.h"
 
 namespace pivot::app {
@@ -26,19 +25,15 @@ void addSteerCommand(CLI::App& app, CommandRun& run) {
       long number = 0;
       while (std::getline(std::cin, line)) {
         ++number;
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        std::istringstream in(line);
-        double v[6];
-        int n = 0;
-        while (n < 6 && in >> v[n]) ++n;
-        std::string rest;
-        if (n != 6 || (in >> rest) || !std::isfinite(v[0] + v[1] + v[2] + v[3] + v[4] + v[5])) {
+        const SteerLine q = parseSteerLine(line);
+        if (q.kind == SteerLine::Kind::Blank) continue;
+        if (q.kind == SteerLine::Kind::Bad) {
           std::cerr << "stdin:" << number
                     << ": expected six finite numbers 'x0 y0 yaw0 x1 y1 yaw1', got '" << line
                     << "'\n";
           return static_cast<int>(kBadInput);
         }
-        const ReedsSheppWord w = steering.word({v[0], v[1], v[2]}, {v[3], v[4], v[5]});
+        const ReedsSheppWord w = steering.word(q.from, q.to);
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.12g", w.length);
         std::cout << buf << " " << (w.count == 0 ? "-" : w.text()) << "\n";

@@ -27,6 +27,7 @@ void addValidateCommand(CLI::App& app, CommandRun& run) {
         std::cerr << e.what() << "\n";
         return static_cast<int>(kBadInput);
       }
+      warnIfOtherScene(*planFile, plan.scene, loaded->scene, std::cerr);
       const PlanReport report = validatePlan(loaded->scene, loaded->world, plan);
       if (!report.valid()) {
         std::cout << *planFile << ": not valid: " << report.violation->describe() << "\n";

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "GuiKeys.h"
+#include "scene/InputLimits.h"
 
 namespace pivot::app {
 namespace {
@@ -57,7 +58,7 @@ Script loadScript(const std::filesystem::path& file) {
   Script script;
   script.file = file;
   const JsonReader actions = root.at("actions");
-  const std::size_t n = actions.expectArray();
+  const std::size_t n = actions.expectArrayOfAtMost(limits::kScriptActions, "actions");
   for (std::size_t i = 0; i < n; ++i) {
     const JsonReader a = actions.at(i);
     a.expectObject();

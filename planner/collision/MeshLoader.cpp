@@ -3,10 +3,14 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 
+#include "scene/InputLimits.h"
 #include "scene/JsonReader.h"
 
 namespace pivot {
@@ -65,15 +69,28 @@ class Welder {
   std::vector<int> slots_;
 };
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, Welder& welder,
-             TriangleMesh& out) {
+// Node hierarchies deeper than this are refused (each level is a call).
+constexpr int kMaxNodeDepth = 64;
+
+void collect(const std::filesystem::path& file, const aiScene* scene, const aiNode* node,
+             const aiMatrix4x4& parent, int depth, Welder& welder, TriangleMesh& out) {
+  if (depth > kMaxNodeDepth)
+    throw InputError(file.string() + ": its node hierarchy is deeper than " +
+                     std::to_string(kMaxNodeDepth) + " levels");
   const aiMatrix4x4 transform = parent * node->mTransformation;
   std::vector<int> index;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+    // A mesh drawn by many nodes counts once per node.
+    if (out.triangles.size() + mesh->mNumFaces > limits::kMeshTriangles)
+      throw InputError(file.string() + ": more than " + std::to_string(limits::kMeshTriangles) +
+                       " triangles, the most a scene's meshes may have");
     index.resize(mesh->mNumVertices);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D p = transform * mesh->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw InputError(file.string() + ": vertex " + std::to_string(v) + " of mesh " +
+                         std::to_string(node->mMeshes[m]) + " is not a finite point");
       index[v] = welder.index({p.x, p.y, p.z});
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -84,7 +101,7 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c)
-    collect(scene, node->mChildren[c], transform, welder, out);
+    collect(file, scene, node->mChildren[c], transform, depth + 1, welder, out);
 }
 
 }  // namespace
@@ -96,11 +113,12 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& file) {
     throw InputError(file.string() + ": assimp cannot read it: " + importer.GetErrorString());
   std::size_t faces = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  faces = std::min(faces, limits::kMeshTriangles);
   TriangleMesh out;
   out.triangles.reserve(faces);  // enough for every mesh drawn once
   // Closed meshes have about half as many distinct vertices as triangles.
   Welder welder(out, faces / 2 + 16);
-  collect(scene, scene->mRootNode, aiMatrix4x4(), welder, out);
+  collect(file, scene, scene->mRootNode, aiMatrix4x4(), 0, welder, out);
   if (out.triangles.empty()) throw InputError(file.string() + ": the mesh has no triangles");
   return out;
 }

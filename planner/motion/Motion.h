@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -88,11 +89,15 @@ struct Motion {
   MotionSummary summary;
 };
 
-/// The frame at time t (the nearest one, clamped to the motion); the motion must have frames.
+/// The frame at time t (the nearest by the frames' own times, which a file need not space by
+/// dt; the later one on a tie; clamped to the motion); the motion must have frames.
 inline const MotionFrame& frameAt(const Motion& motion, double t) {
-  const double k =
-      std::clamp(std::round(t / motion.dt), 0.0, static_cast<double>(motion.frames.size() - 1));
-  return motion.frames[static_cast<std::size_t>(k)];
+  const std::vector<MotionFrame>& f = motion.frames;
+  const auto next = std::lower_bound(f.begin(), f.end(), t,
+                                     [](const MotionFrame& m, double time) { return m.t < time; });
+  if (next == f.end()) return f.back();
+  if (next != f.begin() && t - std::prev(next)->t < next->t - t) return *std::prev(next);
+  return *next;
 }
 
 }  // namespace pivot

@@ -1,4 +1,6 @@
 #include "motion/MotionJson.h"
+#include "scene/AtomicFile.h"
+#include "scene/InputLimits.h"
 
 #include <charconv>
 #include <cmath>
@@ -44,7 +46,7 @@ void appendPose(std::string& out, const Eigen::Isometry3d& pose) {
 }
 
 void appendString(std::string& out, const std::string& s) {
-  out += Json(s).dump();
+  out += dumpJson(Json(s));
 }
 
 // Numbers of an array of exactly `n`, read without a JsonReader per element unless one is
@@ -228,7 +230,7 @@ Motion parseMotion(const Json& doc, const std::string& file) {
 
   Motion m;
   m.robot = root.at("robot").string();
-  m.dt = root.at("dt").positive();
+  m.dt = root.at("dt").inRange(1e-6, 1.0);
   const JsonReader links = root.at("links");
   links.expectObject();
   m.links.left_sole = links.at("left_sole").string();
@@ -236,11 +238,11 @@ Motion parseMotion(const Json& doc, const std::string& file) {
   m.links.left_hand = links.at("left_hand").string();
   m.links.right_hand = links.at("right_hand").string();
   const JsonReader names = root.at("joint_names");
-  const std::size_t dof = names.expectArray();
+  const std::size_t dof = names.expectArrayOfAtMost(1000, "joints");
   for (std::size_t i = 0; i < dof; ++i) m.joint_names.push_back(names.at(i).string());
 
   const JsonReader frames = root.at("frames");
-  const std::size_t n = frames.expectArray();
+  const std::size_t n = frames.expectArrayOfAtMost(limits::kMotionFrames, "frames");
   m.frames.reserve(n);
   double last = -1.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -268,7 +270,7 @@ Motion parseMotion(const Json& doc, const std::string& file) {
   }
 
   const JsonReader events = root.at("events");
-  const std::size_t k = events.expectArray();
+  const std::size_t k = events.expectArrayOfAtMost(limits::kMotionFrames, "events");
   for (std::size_t i = 0; i < k; ++i) {
     const JsonReader e = events.at(i);
     e.expectObject();

@@ -1,4 +1,6 @@
 #include "plan/PlanJson.h"
+#include "scene/AtomicFile.h"
+#include "scene/InputLimits.h"
 
 namespace pivot {
 
@@ -59,14 +61,16 @@ Plan parsePlan(const Json& doc, const std::string& file) {
   if (auto m = root.find("message")) plan.message = m->string();
   if (auto v = root.find("seed")) plan.seed = v->unsignedInteger();
   if (auto v = root.find("planning_time_s")) plan.planning_time_s = v->nonNegative();
-  if (auto v = root.find("turning_radius")) plan.turning_radius = v->positive();
+  if (auto v = root.find("turning_radius"))
+    plan.turning_radius = v->inRange(limits::kMinTurningRadius, 1e6);
   if (auto v = root.find("stats")) {
     v->expectObject();
     plan.stats = v->value();
   }
 
   const JsonReader segments = root.at("segments");
-  const std::size_t n = segments.expectArray();
+  const std::size_t n = segments.expectArrayOfAtMost(limits::kPlanSamples, "segments");
+  std::size_t total = 0;  // samples of all segments so far
   for (std::size_t i = 0; i < n; ++i) {
     const JsonReader seg = segments.at(i);
     seg.expectObject();
@@ -84,8 +88,9 @@ Plan parsePlan(const Json& doc, const std::string& file) {
       type.fail("expected \"transfer\" or \"transit\", got " + describeJson(type.value()));
     }
     const JsonReader samples = seg.at("samples");
-    const std::size_t m = samples.expectArray();
+    const std::size_t m = samples.expectArrayOfAtMost(limits::kPlanSamples - total, "samples");
     if (m == 0) samples.fail("a segment needs at least one sample");
+    total += m;
     out.samples.reserve(m);
     for (std::size_t k = 0; k < m; ++k) {
       const JsonReader sample = samples.at(k);
@@ -151,9 +156,9 @@ std::string planToText(const Plan& plan) {
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     out += first ? "" : ",\n";
     first = false;
-    out += "  " + Json(it.key()).dump() + ": ";
+    out += "  " + dumpJson(Json(it.key())) + ": ";
     if (it.key() != "segments") {
-      out += it.value().dump();
+      out += dumpJson(it.value());
       continue;
     }
     out += "[";
@@ -164,14 +169,14 @@ std::string planToText(const Plan& plan) {
       out += "    {";
       for (auto f = seg.begin(); f != seg.end(); ++f) {
         if (f.key() == "samples") continue;
-        out += Json(f.key()).dump() + ": " + f.value().dump() + ", ";
+        out += dumpJson(Json(f.key())) + ": " + dumpJson(f.value()) + ", ";
       }
       out += "\"samples\": [";
       bool firstSample = true;
       for (const Json& sample : seg["samples"]) {
         out += firstSample ? "\n" : ",\n";
         firstSample = false;
-        out += "      " + sample.dump();
+        out += "      " + dumpJson(sample);
       }
       out += "\n    ]}";
     }

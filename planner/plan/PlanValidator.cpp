@@ -247,4 +247,19 @@ PlanReport validatePlan(const Scene& scene, const CollisionWorld& world, const P
   return Checker(scene, world, plan, tolerances).run();
 }
 
+std::optional<std::string> planMismatch(const Scene& scene, const Plan& plan) {
+  const int grasps = static_cast<int>(scene.grasps.size());
+  for (std::size_t i = 0; i < plan.segments.size(); ++i) {
+    const PlanSegment& s = plan.segments[i];
+    const bool transfer = s.type == PlanSegment::Type::Transfer;
+    for (const int g :
+         transfer ? std::vector<int>{s.grasp} : std::vector<int>{s.from_grasp, s.to_grasp})
+      if (g < 0 || g >= grasps)
+        return "segments[" + std::to_string(i) + "] uses grasp " + std::to_string(g) +
+               " but the scene has " + std::to_string(grasps) + " grasps (0.." +
+               std::to_string(grasps - 1) + "): was it planned on another scene?";
+  }
+  return std::nullopt;
+}
+
 }  // namespace pivot

@@ -49,4 +49,8 @@ struct PlanReport {
 PlanReport validatePlan(const Scene& scene, const CollisionWorld& world, const Plan& plan,
                         const PlanTolerances& tolerances = {});
 
+/// Why `plan` cannot even be drawn over `scene` (a grasp index the scene does not have), or
+/// nothing. Weaker than validatePlan: a plan that collides can still be looked at.
+std::optional<std::string> planMismatch(const Scene& scene, const Plan& plan);
+
 }  // namespace pivot

@@ -242,7 +242,9 @@ std::optional<MultiplexedPath> MultiplexedRoadmaps::findPath() const {
   }
   int reached = -1;
   while (!open.empty()) {
-    const auto [d, u] = open.top();
+    // Plain variables, not a structured binding: the lambda below captures them (clang 14).
+    const double d = open.top().first;
+    const int u = open.top().second;
     open.pop();
     if (d > dist[static_cast<std::size_t>(u)]) continue;
     if (isGoal[static_cast<std::size_t>(u)]) {

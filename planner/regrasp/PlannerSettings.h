@@ -1,6 +1,8 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
+#include <optional>
 
 #include "regrasp/WalkRoadmap.h"
 
@@ -18,6 +20,9 @@ struct RegraspSettings {
   PlannerMethod method = PlannerMethod::Full;
   std::uint64_t seed = 1;
   double time_limit_s = 60.0;
+  /// Where the time limit's clock starts: the caller's start (reading the scene and building
+  /// its world count too), or, when unset, the planner's first step.
+  std::optional<std::chrono::steady_clock::time_point> clock_start;
   bool optimize = true;
   /// Every motion the planner makes (and the optimizer's shortcuts) keeps this far from the
   /// obstacles, m: pivoting swings the box about its planned path, and a path that grazes a

@@ -10,10 +10,16 @@
 namespace pivot {
 
 ReachabilityResult checkBoxReachability(const Scene& scene, const CollisionWorld& world,
-                                        double cell) {
+                                        const std::function<bool()>& stop, double cell) {
   const Bounds& b = scene.bounds;
-  const int nx = std::max(1, static_cast<int>(std::ceil((b.xmax - b.xmin) / cell)));
-  const int ny = std::max(1, static_cast<int>(std::ceil((b.ymax - b.ymin) / cell)));
+  const double area = (b.xmax - b.xmin) * (b.ymax - b.ymin);
+  cell = std::max(cell, std::sqrt(area / static_cast<double>(kMaxReachabilityCells)));
+  const double cellsX = std::ceil((b.xmax - b.xmin) / cell);
+  const double cellsY = std::ceil((b.ymax - b.ymin) / cell);
+  // Rounding up may add a row and a column beyond the budget: still bounded.
+  if (!(cellsX * cellsY <= 2.0 * static_cast<double>(kMaxReachabilityCells))) return {};
+  const int nx = std::max(1, static_cast<int>(cellsX));
+  const int ny = std::max(1, static_cast<int>(cellsY));
   // If the inscribed disc is free at some point of a cell, the disc shrunk by the cell's
   // half-diagonal is free at the cell's centre, and so is the square inscribed in that disc.
   const double inscribed = std::min(scene.object_sx, scene.object_sy) / 2.0;
@@ -45,7 +51,10 @@ ReachabilityResult checkBoxReachability(const Scene& scene, const CollisionWorld
   std::vector<char> seen(state.size(), 0);
   std::deque<std::pair<int, int>> open{{si, sj}};
   seen[index(si, sj)] = 1;
+  std::size_t popped = 0;
   while (!open.empty()) {
+    // Asked every few thousand cells: a proof that comes too late is no help.
+    if (++popped % 4096 == 0 && stop && stop()) return {};
     const auto [i, j] = open.front();
     open.pop_front();
     if (i == gi && j == gj) return {};

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 
 #include "collision/CollisionWorld.h"
@@ -16,7 +18,14 @@ struct ReachabilityResult {
   std::string reason;
 };
 
+/// The floor is cut into cells of `cell` m, or coarser where the bounds would need more than
+/// kMaxReachabilityCells of them, so memory follows the cells, not the bounds. No proof is tried
+/// when the cells get too coarse for one, and none is given when `stop` (asked every few
+/// thousand cells: past a deadline, cancelled) says so first.
 ReachabilityResult checkBoxReachability(const Scene& scene, const CollisionWorld& world,
-                                        double cell = 0.05);
+                                        const std::function<bool()>& stop = {}, double cell = 0.05);
+
+/// At most this many cells (one byte each, twice): 64 MiB.
+inline constexpr std::size_t kMaxReachabilityCells = std::size_t{32} << 20;
 
 }  // namespace pivot

@@ -14,6 +14,7 @@ namespace {
 constexpr double kMinDiffusionStep = 0.1;
 constexpr double kMaxDiffusionStep = 2.0;
 constexpr int kMaxWalkFailures = 200;
+constexpr double kReachabilityShare = 0.1;
 
 }  // namespace
 
@@ -158,9 +159,13 @@ bool RegraspPlanner::step() {
   if (finished_) return false;
   if (!started_) {
     started_ = true;
-    startTime_ = std::chrono::steady_clock::now();
+    startTime_ = settings_.clock_start.value_or(std::chrono::steady_clock::now());
     trace_.phase(Phase::Walk);
-    const ReachabilityResult reach = checkBoxReachability(*scene_, *world_);
+    // The proof is a shortcut for scenes that cannot be solved: it gets a tenth of the time.
+    const ReachabilityResult reach = checkBoxReachability(*scene_, *world_, [this] {
+      return elapsed() > kReachabilityShare * settings_.time_limit_s ||
+             (cancel_ && cancel_->load(std::memory_order_relaxed));
+    });
     if (reach.provenUnreachable) {
       finish(PlanStatus::Failed, reach.reason);
       return false;
@@ -224,6 +229,7 @@ bool RegraspPlanner::step() {
 }
 
 Plan RegraspPlanner::solve(const std::atomic<bool>* cancel, const ProgressCallback& progress) {
+  cancel_ = cancel;
   auto lastReport = std::chrono::steady_clock::now();
   while (step()) {
     if (cancel && cancel->load(std::memory_order_relaxed)) {

@@ -100,6 +100,8 @@ class RegraspPlanner {
   std::optional<MultiplexedPath> path_;
   Plan plan_;
   std::chrono::steady_clock::time_point startTime_;
+  /// solve()'s cancel flag, for the steps that take long by themselves.
+  const std::atomic<bool>* cancel_ = nullptr;
   std::vector<std::pair<std::string, double>> phaseTimes_;
   double phaseStart_ = 0.0;
 };

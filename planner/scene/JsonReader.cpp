@@ -1,5 +1,7 @@
 #include "scene/JsonReader.h"
 
+#include "scene/InputLimits.h"
+
 #include <unistd.h>
 #include <cmath>
 #include <fstream>
@@ -58,6 +60,27 @@ const char* typeName(const Json& v) {
 }  // namespace
 
 Json parseJsonText(const std::string& text, const std::string& file) {
+  // nlohmann's copies, comparisons and dumps recurse once per level: a deep enough document
+  // would overflow the stack after parsing, so depth is checked on the text before it.
+  int depth = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limits::kJsonDepth)
+        throw InputError(file + ":" + lineColumn(text, i + 1) + ": nested deeper than " +
+                         std::to_string(limits::kJsonDepth) + " arrays and objects");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
@@ -73,6 +96,10 @@ Json parseJsonFile(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     throw InputError(file.string() + ": is a directory, expected a JSON file");
+  if (const std::uintmax_t size = std::filesystem::file_size(file, ec);
+      !ec && size > limits::kJsonFileBytes)
+    throw InputError(file.string() + ": " + std::to_string(size >> 20) + " MiB, more than the " +
+                     std::to_string(limits::kJsonFileBytes >> 20) + " MiB a JSON file may have");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open file");
   std::ostringstream text;
@@ -81,41 +108,40 @@ Json parseJsonFile(const std::filesystem::path& file) {
   return parseJsonText(text.str(), file.string());
 }
 
-void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path tmp =
-      file.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError(file.string() + ": cannot write (cannot create " + tmp.string() + ")");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(file.string() + ": cannot write (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(file.string() + ": cannot write: " + ec.message());
-  }
-}
-
 Json poseJson(const Pose2& p) {
   return Json::array({p.x, p.y, p.yaw});
 }
 
 Pose2 readPose(const JsonReader& r) {
   r.expectArray(3);
-  return {r.at(0).number(), r.at(1).number(), r.at(2).number()};
+  using limits::kAngle, limits::kCoordinate;
+  return {r.at(0).inRange(-kCoordinate, kCoordinate), r.at(1).inRange(-kCoordinate, kCoordinate),
+          r.at(2).inRange(-kAngle, kAngle)};
+}
+
+std::string dumpJson(const Json& value, int indent) {
+  return value.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
 std::string describeJson(const Json& value) {
-  std::string s = value.dump();
-  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  constexpr std::size_t kShown = 40;
+  // Never the whole value: a message names a few characters of it, however big it is.
+  std::string s;
+  if (value.is_string()) {
+    const auto& text = value.get_ref<const Json::string_t&>();
+    s = dumpJson(Json(text.substr(0, kShown)));
+  } else if (value.is_array() || value.is_object()) {
+    s = value.is_array() ? "[" : "{";
+    for (auto it = value.begin(); it != value.end() && s.size() < kShown; ++it) {
+      if (it != value.begin()) s += ",";
+      if (value.is_object()) s += dumpJson(Json(it.key().substr(0, kShown))) + ":";
+      s += it->is_primitive() ? describeJson(*it) : (it->is_array() ? "[...]" : "{...}");
+    }
+    s += value.is_array() ? "]" : "}";
+  } else {
+    s = dumpJson(value);
+  }
+  if (s.size() > kShown) s = s.substr(0, kShown - 3) + "...";
   return s;
 }
 
@@ -178,6 +204,21 @@ double JsonReader::positive() const {
   return v;
 }
 
+double JsonReader::inRange(double lo, double hi) const {
+  const double v = number();
+  if (!(v >= lo && v <= hi))
+    fail("must be in [" + describeJson(lo) + ", " + describeJson(hi) + "], got " +
+         describeJson(*value_));
+  return v;
+}
+
+std::size_t JsonReader::expectArrayOfAtMost(std::size_t most, const std::string& what) const {
+  const std::size_t n = expectArray();
+  if (n > most)
+    fail(std::to_string(n) + " " + what + ", more than the " + std::to_string(most) + " allowed");
+  return n;
+}
+
 double JsonReader::nonNegative() const {
   const double v = number();
   if (v < 0.0) fail("must be >= 0, got " + describeJson(*value_));
@@ -205,7 +246,11 @@ bool JsonReader::boolean() const {
 
 std::string JsonReader::string() const {
   if (!value_->is_string()) fail(std::string("expected a string, got ") + typeName(*value_));
-  return value_->get<std::string>();
+  const auto& text = value_->get_ref<const Json::string_t&>();
+  if (text.size() > limits::kStringBytes)
+    fail("a string of " + std::to_string(text.size()) + " bytes, more than the " +
+         std::to_string(limits::kStringBytes) + " allowed");
+  return text;
 }
 
 }  // namespace pivot

@@ -25,9 +25,6 @@ class InputError : public std::runtime_error {
 Json parseJsonText(const std::string& text, const std::string& file);
 /// Reads and parses a file; unreadable files throw InputError.
 Json parseJsonFile(const std::filesystem::path& file);
-/// Writes text to `file` through a temporary file and a rename, so a crash never leaves half a
-/// file behind. Throws InputError when the file cannot be written.
-void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
 
 /// A view of one value in a JSON document that knows where it is (file and JSON path), so every
 /// error it raises reads like "scenes/x.json: obstacles[2].box.size[0]: must be > 0, got -1".
@@ -50,10 +47,13 @@ class JsonReader {
   void expectObject() const;
   /// Expects an array; with `size` set, of exactly that many elements.
   std::size_t expectArray(std::optional<std::size_t> size = std::nullopt) const;
+  /// Expects an array of at most `most` elements (`what` names them in the message).
+  std::size_t expectArrayOfAtMost(std::size_t most, const std::string& what) const;
 
   double number() const;    ///< a finite number
   double positive() const;  ///< a finite number > 0
   double nonNegative() const;
+  double inRange(double lo, double hi) const;  ///< a finite number in [lo, hi]
   std::int64_t integer() const;
   std::uint64_t unsignedInteger() const;
   bool boolean() const;
@@ -73,7 +73,10 @@ Json poseJson(const Pose2& p);
 /// Reads [x, y, yaw] with located errors.
 Pose2 readPose(const JsonReader& r);
 
-/// A JSON value shown briefly in an error message.
+/// A JSON value shown briefly in an error message: at most 40 characters, whatever its size.
 std::string describeJson(const Json& value);
+/// JSON text of `value` (indented by `indent` spaces, or on one line when -1); bytes that are
+/// not UTF-8 (a file name, say) come out as U+FFFD instead of failing the write.
+std::string dumpJson(const Json& value, int indent = -1);
 
 }  // namespace pivot

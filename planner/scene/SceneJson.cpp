@@ -1,5 +1,8 @@
 #include "scene/SceneJson.h"
 
+#include "scene/AtomicFile.h"
+#include "scene/InputLimits.h"
+
 #include <initializer_list>
 #include <system_error>
 
@@ -52,6 +55,18 @@ std::optional<std::filesystem::path> resolveFrom(const std::filesystem::path& so
   return std::nullopt;
 }
 
+using limits::kAngle, limits::kBodySize, limits::kCoordinate;
+// A day: no planning run is meant to take longer.
+constexpr double kMaxTimeLimit = 86400.0;
+
+// A length that must be > 0 and at most `most`.
+double size(const JsonReader& r, double most) {
+  const double v = r.positive();
+  if (v > most)
+    r.fail("must be at most " + describeJson(most) + ", got " + describeJson(r.value()));
+  return v;
+}
+
 Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesystem::path& source) {
   r.expectObject();
   Obstacle o;
@@ -64,14 +79,14 @@ Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesys
     BoxObstacle box;
     const JsonReader c = b.at("center");
     c.expectArray(2);
-    box.cx = c.at(0).number();
-    box.cy = c.at(1).number();
+    box.cx = c.at(0).inRange(-kCoordinate, kCoordinate);
+    box.cy = c.at(1).inRange(-kCoordinate, kCoordinate);
     const JsonReader s = b.at("size");
     s.expectArray(2);
-    box.sx = s.at(0).positive();
-    box.sy = s.at(1).positive();
-    if (auto y = b.find("yaw")) box.yaw = y->number();
-    if (auto h = b.find("height")) box.height = h->positive();
+    box.sx = size(s.at(0), kCoordinate);
+    box.sy = size(s.at(1), kCoordinate);
+    if (auto y = b.find("yaw")) box.yaw = y->inRange(-kAngle, kAngle);
+    if (auto h = b.find("height")) box.height = size(*h, kCoordinate);
     o.shape = box;
     o.extra = unknownMembers(r.value(), {"name", "box"});
     Json boxExtra = unknownMembers(b.value(), {"center", "size", "yaw", "height"});
@@ -90,7 +105,7 @@ Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesys
              "directory)");
     mesh.resolved = *found;
     if (auto p = m.find("pose")) mesh.pose = readPose(*p);
-    if (auto s = m.find("scale")) mesh.scale = s->positive();
+    if (auto s = m.find("scale")) mesh.scale = size(*s, kCoordinate);
     o.shape = mesh;
     o.extra = unknownMembers(r.value(), {"name", "mesh"});
     Json meshExtra = unknownMembers(m.value(), {"file", "pose", "scale"});
@@ -131,28 +146,30 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
 
   const JsonReader b = root.at("bounds");
   b.expectArray(4);
-  scene.bounds = {b.at(0).number(), b.at(1).number(), b.at(2).number(), b.at(3).number()};
+  scene.bounds = {
+      b.at(0).inRange(-kCoordinate, kCoordinate), b.at(1).inRange(-kCoordinate, kCoordinate),
+      b.at(2).inRange(-kCoordinate, kCoordinate), b.at(3).inRange(-kCoordinate, kCoordinate)};
   if (!(scene.bounds.xmax > scene.bounds.xmin)) b.at(2).fail("xmax must be > xmin");
   if (!(scene.bounds.ymax > scene.bounds.ymin)) b.at(3).fail("ymax must be > ymin");
 
   const JsonReader object = root.at("object");
   object.expectObject();
-  const JsonReader size = object.at("size");
-  size.expectArray(3);
-  scene.object_sx = size.at(0).positive();
-  scene.object_sy = size.at(1).positive();
-  scene.object_sz = size.at(2).positive();
+  const JsonReader objectSize = object.at("size");
+  objectSize.expectArray(3);
+  scene.object_sx = size(objectSize.at(0), kBodySize);
+  scene.object_sy = size(objectSize.at(1), kBodySize);
+  scene.object_sz = size(objectSize.at(2), kBodySize);
 
   if (auto r = root.find("robot")) {
     r->expectObject();
     if (auto m = r->find("model")) scene.robot.model = m->string();
     if (auto f = r->find("footprint")) {
       f->expectArray(2);
-      scene.robot.depth = f->at(0).positive();
-      scene.robot.width = f->at(1).positive();
+      scene.robot.depth = size(f->at(0), kBodySize);
+      scene.robot.width = size(f->at(1), kBodySize);
     }
-    if (auto h = r->find("height")) scene.robot.height = h->positive();
-    if (auto g = r->find("grasp_gap")) scene.robot.grasp_gap = g->nonNegative();
+    if (auto h = r->find("height")) scene.robot.height = size(*h, kBodySize);
+    if (auto g = r->find("grasp_gap")) scene.robot.grasp_gap = g->inRange(0.0, kBodySize);
   }
 
   if (auto g = root.find("grasps")) {
@@ -160,7 +177,7 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
       if (g->string() != "faces")
         g->fail("expected \"faces\" or a list of [dx, dy, dyaw], got " + describeJson(g->value()));
     } else {
-      const std::size_t n = g->expectArray();
+      const std::size_t n = g->expectArrayOfAtMost(limits::kGrasps, "grasps");
       if (n == 0) g->fail("the list of grasps is empty");
       scene.grasps_are_faces = false;
       for (std::size_t i = 0; i < n; ++i) scene.grasps.push_back(readPose(g->at(i)));
@@ -172,7 +189,7 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
   scene.goal = readPose(root.at("goal"));
 
   if (auto obs = root.find("obstacles")) {
-    const std::size_t n = obs->expectArray();
+    const std::size_t n = obs->expectArrayOfAtMost(limits::kObstacles, "obstacles");
     for (std::size_t i = 0; i < n; ++i)
       scene.obstacles.push_back(readObstacle(obs->at(i), i, file));
   }
@@ -180,11 +197,14 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
   if (auto p = root.find("planner")) {
     p->expectObject();
     PlannerSettings& s = scene.planner;
-    if (auto v = p->find("turning_radius")) s.turning_radius = v->positive();
+    using limits::kSceneMaxTurningRadius, limits::kSceneMinTurningRadius;
+    if (auto v = p->find("turning_radius"))
+      s.turning_radius = v->inRange(kSceneMinTurningRadius, kSceneMaxTurningRadius);
     if (auto v = p->find("seed")) s.seed = v->unsignedInteger();
-    if (auto v = p->find("time_limit_s")) s.time_limit_s = v->positive();
-    if (auto v = p->find("walk_turning_radius")) s.walk_turning_radius = v->positive();
-    if (auto v = p->find("walk_linear_max")) s.walk_linear_max = v->nonNegative();
+    if (auto v = p->find("time_limit_s")) s.time_limit_s = size(*v, kMaxTimeLimit);
+    if (auto v = p->find("walk_turning_radius"))
+      s.walk_turning_radius = v->inRange(kSceneMinTurningRadius, kSceneMaxTurningRadius);
+    if (auto v = p->find("walk_linear_max")) s.walk_linear_max = v->inRange(0.0, kBodySize);
   }
 
   scene.extra = unknownMembers(doc, {"format", "name", "note", "bounds", "object", "robot",
@@ -250,7 +270,7 @@ Json sceneToJson(const Scene& scene) {
 }
 
 void saveScene(const Scene& scene, const std::filesystem::path& file) {
-  writeFileAtomically(file, sceneToJson(scene).dump(2) + "\n");
+  writeFileAtomically(file, dumpJson(sceneToJson(scene), 2) + "\n");
 }
 
 }  // namespace pivot

@@ -1,4 +1,6 @@
 #include "trace/TraceJson.h"
+#include "scene/AtomicFile.h"
+#include "scene/InputLimits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +10,7 @@ namespace pivot {
 
 namespace {
 
-constexpr int kMaxGrasps = 1000000;
+constexpr int kMaxGrasps = static_cast<int>(limits::kGrasps);
 
 const char* typeName(TraceEvent::Type type) {
   switch (type) {
@@ -26,11 +28,6 @@ const char* typeName(TraceEvent::Type type) {
       return "optimize";
   }
   return "phase";
-}
-
-// Strings the planner did not make valid UTF-8 (optimizer text) must not abort a save.
-std::string dumpCompact(const Json& j) {
-  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 int readIndex(const JsonReader& r) {
@@ -169,10 +166,10 @@ Json walkJson(const PlanarPath& walk) {
 
 PlanarPath readWalk(const JsonReader& r) {
   r.expectObject();
-  const double radius = r.at("radius").positive();
+  const double radius = r.at("radius").inRange(limits::kMinTurningRadius, 1e6);
   PlanarPath walk(readPose(r.at("start")), radius);
   const JsonReader pieces = r.at("pieces");
-  const std::size_t count = pieces.expectArray();
+  const std::size_t count = pieces.expectArrayOfAtMost(limits::kWalkPieces, "pieces");
   for (std::size_t i = 0; i < count; ++i) {
     const JsonReader p = pieces.at(i);
     p.expectArray();
@@ -305,15 +302,15 @@ std::string traceToText(const std::vector<TraceEvent>& events, const TraceHeader
   // Header fields one per line and one event per line: a trace of thousands of events stays
   // readable and diffable, and a reader can grep it.
   std::string out = "{\n";
-  out += "  \"format\": " + dumpCompact(kTraceFormat) + ",\n";
-  out += "  \"scene\": " + dumpCompact(header.scene) + ",\n";
-  out += "  \"seed\": " + dumpCompact(header.seed) + ",\n";
-  out += "  \"grasps\": " + dumpCompact(header.grasps) + ",\n";
-  out += "  \"turning_radius\": " + dumpCompact(header.turning_radius) + ",\n";
+  out += "  \"format\": " + dumpJson(kTraceFormat) + ",\n";
+  out += "  \"scene\": " + dumpJson(header.scene) + ",\n";
+  out += "  \"seed\": " + dumpJson(header.seed) + ",\n";
+  out += "  \"grasps\": " + dumpJson(header.grasps) + ",\n";
+  out += "  \"turning_radius\": " + dumpJson(header.turning_radius) + ",\n";
   out += "  \"events\": [";
   for (std::size_t i = 0; i < events.size(); ++i) {
     out += i == 0 ? "\n    " : ",\n    ";
-    out += dumpCompact(traceEventToJson(events[i]));
+    out += dumpJson(traceEventToJson(events[i]));
   }
   out += events.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return out;
@@ -353,10 +350,10 @@ TraceFile parseTrace(const Json& doc, const std::string& file) {
   if (g < 0 || g > kMaxGrasps)
     grasps.fail("must be a number of grasps >= 0, got " + describeJson(grasps.value()));
   out.header.grasps = static_cast<int>(g);
-  out.header.turning_radius = root.at("turning_radius").positive();
+  out.header.turning_radius = root.at("turning_radius").inRange(limits::kMinTurningRadius, 1e6);
 
   const JsonReader events = root.at("events");
-  const std::size_t n = events.expectArray();
+  const std::size_t n = events.expectArrayOfAtMost(limits::kTraceEvents, "events");
   out.events.reserve(n);
   RoadmapCounts counts(out.header.grasps);
   for (std::size_t i = 0; i < n; ++i)

@@ -167,8 +167,10 @@ contains "motion file format" "$(head -c 100 "$tmp/one.motion.json")" '"format":
 contains "motion file summary" "$(tail -c 300 "$tmp/one.motion.json")" '"joint_limit_violations": 0'
 [ -z "$err" ] || fail "motion one_passage: nothing on stderr expected, got: $err"
 contains "motion file contacts" "$(tail -c 400 "$tmp/one.motion.json")" '"link_obstacle_contact_frames": 0'
-# A post put beside the corridor's first transfer after planning: the left hand passes it.
-sed 's/"obstacles": \[/"obstacles": [{"name": "post", "box": {"center": [1.9, 2.3], "size": [0.04, 0.04], "height": 1.5}}, /' tests/data/corridor.json >"$tmp/post.json"
+# A post put beside the corridor's first transfer after planning, clear of the planar robot
+# (the plan stays valid) but not of the right elbow, which swings wider while pivoting.
+sed 's/"obstacles": \[/"obstacles": [{"name": "post", "box": {"center": [1.6, 1.65], "size": [0.04, 0.04], "height": 1.5}}, /' tests/data/corridor.json >"$tmp/post.json"
+expect 0 "the plan stays valid beside the post" -- "$pivot" validate "$tmp/post.json" tests/data/corridor_plan.json
 expect 1 "motion refusing link contacts" -- "$pivot" motion "$tmp/post.json" tests/data/corridor_plan.json --out "$tmp/strict.motion.json"
 contains "refused motion names the link" "$out" " touches post"
 [ ! -e "$tmp/strict.motion.json" ] || fail "a refused motion wrote a file"
@@ -184,13 +186,48 @@ expect 2 "motion without --out" -- "$pivot" motion scenes/one_passage.json "$tmp
 expect 2 "motion bad dt" -- "$pivot" motion scenes/one_passage.json "$tmp/motion.plan.json" --dt 0 --out "$tmp/nomotion.json"
 expect 2 "motion of a scene given as the plan" -- "$pivot" motion tests/data/corridor.json tests/data/corridor.json --out "$tmp/nomotion.json"
 contains "motion scene as plan message" "$err" "tests/data/corridor.json: format: unknown format"
-# A crate on the first transfer's path: the box cannot be pivoted there.
+# A crate on the first transfer's path: the plan is not valid there, so no motion is tried.
 sed 's/"obstacles": \[/"obstacles": [{"name": "crate", "box": {"center": [2.7, 2.0], "size": [0.2, 0.2], "height": 0.5}}, /' tests/data/corridor.json >"$tmp/crate.json"
 expect 1 "motion of a blocked plan" -- "$pivot" motion "$tmp/crate.json" tests/data/corridor_plan.json --out "$tmp/nomotion.json"
-contains "blocked motion names the segment" "$out" "cannot be executed: segment 0 (transfer): sample "
+contains "blocked motion names the segment" "$out" "cannot be executed: not valid: segment 0, sample "
 [ ! -e "$tmp/nomotion.json" ] || fail "motion of a blocked plan wrote a file"
 expect 1 "motion of an unsolved plan" -- "$pivot" motion scenes/unreachable.json "$tmp/u.json" --out "$tmp/nomotion.json"
-contains "unsolved plan message" "$out" "the plan is not solved (failed)"
+contains "unsolved plan message" "$out" "cannot be executed: not valid: the plan's status is 'failed'"
+
+# Hostile input and output places: clear refusals, exit 2, before any long work.
+expect 2 "time limit nan" -- "$pivot" plan scenes/open_room.json --time-limit nan --out "$tmp/h.json"
+contains "time limit nan message" "$err" "--time-limit: must be a number in (0, 86400], got 'nan'"
+expect 2 "negative seed" -- "$pivot" plan scenes/open_room.json --seed -1 --out "$tmp/h.json"
+contains "negative seed message" "$err" "--seed: must be a whole number in [0, 18446744073709551615], got '-1'"
+expect 2 "motion dt nan" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --dt nan --out "$tmp/h.json"
+expect 2 "huge runs, briefly named" -- "$pivot" bench scenes/open_room.json --runs "1$(printf '0%.0s' $(seq 1 308))"
+[ "${#err}" -lt 200 ] || fail "a range error repeats the whole number: $err"
+expect 2 "plan into a folder" -- "$pivot" plan scenes/open_room.json --out "$tmp"
+contains "plan into a folder message" "$err" "$tmp: cannot write: is a directory"
+[ -z "$out" ] || fail "plan into a folder planned first: $out"
+expect 2 "trace into a missing folder" -- "$pivot" plan scenes/open_room.json --out "$tmp/h.json" --trace "$tmp/no/t.json"
+ln -s target.plan.json "$tmp/link.plan.json"
+expect 0 "plan through a symbolic link" -- "$pivot" plan scenes/open_room.json --out "$tmp/link.plan.json" --quiet
+[ -L "$tmp/link.plan.json" ] && [ -s "$tmp/target.plan.json" ] || fail "the link was replaced or its target not written"
+if [ -c /dev/null ] && [ -w /dev/null ]; then
+  expect 0 "plan into /dev/null" -- "$pivot" plan scenes/open_room.json --out /dev/null --quiet
+  [ -c /dev/null ] || fail "/dev/null is no longer a device"
+fi
+mkdir -p "$tmp/names"
+sed 's/"name": "open_room"/"name": "..\/..\/escaped"/' scenes/open_room.json >"$tmp/names/scene.json"
+(cd "$tmp/names" && "$pivot" plan scene.json --quiet >/dev/null 2>&1)
+[ -e "$tmp/names/_._.._escaped.plan.json" ] || fail "a scene name with slashes: plan not in the working folder: $(ls "$tmp/names")"
+[ ! -e "$tmp/../escaped.plan.json" ] || fail "a scene name chose where the plan went"
+sed 's/"grasp": 2/"grasp": 4/' tests/data/corridor_plan.json >"$tmp/grasp4.json"
+expect 2 "render a plan with a grasp the scene lacks" -- "$pivot" render tests/data/corridor.json --plan "$tmp/grasp4.json" --size 200x100 --out "$tmp/g4.png"
+contains "grasp the scene lacks message" "$err" "segments[0] uses grasp 4 but the scene has 4 grasps"
+sed 's/"grasp": 2/"grasp": 9/' tests/data/corridor_plan.json >"$tmp/grasp9.json"
+expect 1 "motion of a plan with grasp 9 of 4" -- "$pivot" motion tests/data/corridor.json "$tmp/grasp9.json" --out "$tmp/g9.motion.json"
+contains "grasp 9 message" "$out" "cannot be executed: not valid: "
+[ ! -e "$tmp/g9.motion.json" ] || fail "a motion of an invalid plan was written"
+sed 's/"scene": "corridor"/"scene": "elsewhere"/' tests/data/corridor_plan.json >"$tmp/other.json"
+expect 0 "validate a plan made for another scene name" -- "$pivot" validate tests/data/corridor.json "$tmp/other.json"
+contains "other scene warning" "$err" "was made for the scene 'elsewhere', not 'corridor'"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"

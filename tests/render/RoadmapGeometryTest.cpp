@@ -12,6 +12,7 @@
 #include "render/RoadmapGeometry.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
+#include "scene/InputLimits.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceReplay.h"
 
@@ -105,6 +106,17 @@ TEST(RoadmapGeometry, CurvesAreSampledRoundAndStraightsInOneStep) {
   ASSERT_EQ(points.size(), 1u + 1u + 10u);
   EXPECT_NEAR(points[1].x, 1.0, 1e-12);
   EXPECT_NEAR(points.back().yaw, 1.2, 1e-9);
+}
+
+// A file may carry a walk of 6 m at a radius of 1e-7 m (6e7 radians of turning): its drawing
+// stays bounded instead of taking gigabytes.
+TEST(RoadmapGeometry, ATightCurveIsSampledIntoBoundedPoints) {
+  PlanarPath p({0, 0, 0}, 1e-7);
+  p.append({PathPiece::Kind::Left, 6.0, true, {}});
+  p.append({PathPiece::Kind::Straight, 1.0, true, {}});
+  const std::vector<Pose2> points = sampleCurve(p);
+  EXPECT_LE(points.size(), 1u + static_cast<std::size_t>(limits::kCurvePoints));
+  EXPECT_GT(points.size(), 1000u);
 }
 
 ::testing::AssertionResult colourAt(const Image& image, double px, double py, Rgba want) {

@@ -53,6 +53,11 @@ struct Case {
   std::string expected;  // the message after "case.json"
 };
 
+// n arrays, each inside the last.
+std::string deep(std::size_t n) {
+  return std::string(n, '[') + std::string(n, ']');
+}
+
 std::string with(const std::function<void(Json&)>& edit) {
   Json j = base();
   edit(j);
@@ -75,10 +80,8 @@ std::vector<Case> cases() {
   return {
       {"malformed", "{\n  \"format\": \"pivot-scene/1\",\n  \"name\": \n}", ":4:1: malformed JSON"},
       {"empty_file", "", ":1:1: malformed JSON"},
-      {"nan_literal", replaceFirst(kBase, "2.0", "NaN"),
-       ":8:13: malformed JSON"},
-      {"infinite_number",
-       replaceFirst(kBase, "4.0", "1e999"),
+      {"nan_literal", replaceFirst(kBase, "2.0", "NaN"), ":8:13: malformed JSON"},
+      {"infinite_number", replaceFirst(kBase, "4.0", "1e999"),
        ": malformed JSON: number overflow parsing '1e999' (numbers must be finite)"},
       {"binary_garbage", std::string("\x01\x02\xff garbage", 12), ":1:1: malformed JSON"},
       {"top_level_array", "[1, 2]", ": (top level): expected an object, got an array"},
@@ -114,7 +117,7 @@ std::vector<Case> cases() {
       {"footprint_zero", with([](Json& j) { j["robot"]["footprint"][1] = 0; }),
        ": robot.footprint[1]: must be > 0, got 0"},
       {"grasp_gap_negative", with([](Json& j) { j["robot"]["grasp_gap"] = -0.1; }),
-       ": robot.grasp_gap: must be >= 0, got -0.1"},
+       ": robot.grasp_gap: must be in [0.0, 100.0], got -0.1"},
       {"grasps_unknown_word", with([](Json& j) { j["grasps"] = "edges"; }),
        ": grasps: expected \"faces\" or a list of [dx, dy, dyaw], got \"edges\""},
       {"grasps_empty", with([](Json& j) { j["grasps"] = Json::array(); }),
@@ -167,7 +170,48 @@ std::vector<Case> cases() {
        }),
        ": obstacles[0].mesh.pose: expected an array of 3 numbers, got 2 elements"},
       {"planner_radius_zero", with([](Json& j) { j["planner"]["turning_radius"] = 0; }),
-       ": planner.turning_radius: must be > 0, got 0"},
+       ": planner.turning_radius: must be in [0.01, 100.0], got 0"},
+      // Hostile values: each would crash, hang or fail far later without its limit.
+      {"format_nested_deep", replaceFirst(kBase, "\"pivot-scene/1\"", deep(100000)),
+       ":2:76: nested deeper than 64 arrays and objects"},
+      {"unknown_field_nested_deep",
+       replaceFirst(kBase, "\"name\": \"base\",",
+                    "\"name\": \"base\", \"x\": " + deep(1000000) + ","),
+       ":3:87: nested deeper than 64 arrays and objects"},
+      {"seed_nested_deep",
+       with([](Json& j) { j["planner"]["seed"] = Json::array({Json::array()}); }),
+       ": planner.seed: expected an integer >= 0, got [[...]]"},
+      {"robot_footprint_huge", with([](Json& j) {
+         j["robot"]["footprint"] = {0.36, 1e100};
+       }),
+       ": robot.footprint[1]: must be at most 100.0, got 1e+100"},
+      {"robot_footprint_1e25", with([](Json& j) {
+         j["robot"]["footprint"] = {0.36, 1e25};
+       }),
+       ": robot.footprint[1]: must be at most 100.0, got 1e+25"},
+      {"bounds_huge", with([](Json& j) {
+         j["bounds"] = {-1e308, -1e308, 1e308, 1e308};
+       }),
+       ": bounds[0]: must be in [-1000000.0, 1000000.0], got -1e+308"},
+      {"start_yaw_huge", with([](Json& j) {
+         j["start"] = {2.0, 2.0, 1e300};
+       }),
+       ": start[2]: must be in [-1000.0, 1000.0], got 1e+300"},
+      {"planner_radius_tiny", with([](Json& j) { j["planner"]["turning_radius"] = 1e-300; }),
+       ": planner.turning_radius: must be in [0.01, 100.0], got 1e-300"},
+      {"name_too_long", with([](Json& j) { j["name"] = std::string(70000, 'n'); }),
+       ": name: a string of 70000 bytes, more than the 65536 allowed"},
+      {"too_many_grasps", with([](Json& j) {
+         j["grasps"] = Json::array();
+         for (int i = 0; i < 65; ++i) j["grasps"].push_back({0.0, -0.5, 1.5708});
+       }),
+       ": grasps: 65 grasps, more than the 64 allowed"},
+      {"too_many_obstacles", with([](Json& j) {
+         const Json post = {{"box", {{"center", {1.0, 1.0}}, {"size", {0.1, 0.1}}}}};
+         j["obstacles"] = Json::array();
+         for (int i = 0; i < 100001; ++i) j["obstacles"].push_back(post);
+       }),
+       ": obstacles: 100001 obstacles, more than the 100000 allowed"},
       {"planner_seed_negative", with([](Json& j) { j["planner"]["seed"] = -3; }),
        ": planner.seed: expected an integer >= 0, got -3"},
       {"planner_time_mistyped", with([](Json& j) { j["planner"]["time_limit_s"] = "long"; }),

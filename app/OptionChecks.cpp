@@ -1,0 +1,79 @@
+#include "OptionChecks.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace pivot::app {
+namespace {
+
+// The value as the user typed it, cut short: a message names it, it need not reprint it.
+std::string shown(const std::string& text) {
+  return text.size() <= 24 ? "'" + text + "'" : "'" + text.substr(0, 21) + "...'";
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+CLI::Validator numberIn(double lo, double hi) {
+  const std::string range = "[" + number(lo) + ", " + number(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(begin, &end);
+        if (end == begin || *end != '\0') return "expected a number, got " + shown(text);
+        if (!std::isfinite(v) || errno == ERANGE || v < lo || v > hi)
+          return "must be a number in " + range + ", got " + shown(text);
+        return {};
+      },
+      "NUMBER in " + range);
+}
+
+CLI::Validator positiveUpTo(double most) {
+  const std::string range = "(0, " + number(most) + "]";
+  return CLI::Validator(
+      [most, range](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(begin, &end);
+        if (end == begin || *end != '\0') return "expected a number, got " + shown(text);
+        if (!std::isfinite(v) || errno == ERANGE || !(v > 0.0) || v > most)
+          return "must be a number in " + range + ", got " + shown(text);
+        return {};
+      },
+      "NUMBER in " + range);
+}
+
+CLI::Validator integerIn(long long lo, unsigned long long hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const bool negative = !text.empty() && text[0] == '-';
+        const std::string digits = negative ? text.substr(1) : text;
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+          return "expected a whole number, got " + shown(text);
+        errno = 0;
+        const unsigned long long magnitude = std::strtoull(digits.c_str(), nullptr, 10);
+        const bool tooBig = errno == ERANGE || magnitude > hi;
+        const bool tooSmall =
+            negative && magnitude != 0 &&
+            (lo >= 0 || magnitude > static_cast<unsigned long long>(-(lo + 1)) + 1);
+        if (tooBig && !negative)
+          return "must be a whole number in " + range + ", got " + shown(text);
+        if (tooSmall) return "must be a whole number in " + range + ", got " + shown(text);
+        return {};
+      },
+      "INT in " + range);
+}
+
+}  // namespace pivot::app
