@@ -4,7 +4,9 @@
 #include <string>
 
 #include "Command.h"
+#include "OptionChecks.h"
 #include "SteerLine.h"
+#include "scene/InputLimits.h"
 #include "steering/ReedsShepp.h"
 
 namespace pivot::app {
@@ -17,7 +19,7 @@ void addSteerCommand(CLI::App& app, CommandRun& run) {
                                      "'length word' for each");
   sub->add_option("--radius", *radius, "turning radius, meters")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(numberIn(limits::kMinTurningRadius, 1e6));
   sub->callback([&run, radius] {
     run = [radius] {
       const ReedsSheppSteering steering(*radius);
@@ -29,8 +31,9 @@ void addSteerCommand(CLI::App& app, CommandRun& run) {
         if (q.kind == SteerLine::Kind::Blank) continue;
         if (q.kind == SteerLine::Kind::Bad) {
           std::cerr << "stdin:" << number
-                    << ": expected six finite numbers 'x0 y0 yaw0 x1 y1 yaw1', got '" << line
-                    << "'\n";
+                    << ": expected six finite numbers 'x0 y0 yaw0 x1 y1 yaw1' (|x|, |y| <= 1e6 m, "
+                       "|yaw| <= 1000 rad), got '"
+                    << line.substr(0, 80) << (line.size() > 80 ? "...'" : "'") << "\n";
           return static_cast<int>(kBadInput);
         }
         const ReedsSheppWord w = steering.word(q.from, q.to);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "scene/InputLimits.h"
+
 namespace pivot::app {
 
 SteerLine parseSteerLine(const std::string& line) {
@@ -13,8 +15,14 @@ SteerLine parseSteerLine(const std::string& line) {
   int n = 0;
   while (n < 6 && in >> v[n]) ++n;
   std::string rest;
-  // One finiteness test on the sum: an overflowing sum is refused too.
-  if (n != 6 || (in >> rest) || !std::isfinite(v[0] + v[1] + v[2] + v[3] + v[4] + v[5])) {
+  // Each number on its own, within the coordinates and angles a file may hold: a sum's
+  // finiteness let 1e308 and -1e308 cancel, and their difference overflowed.
+  bool inRange = true;
+  for (int i = 0; i < n; ++i) {
+    const double most = i % 3 == 2 ? limits::kAngle : limits::kCoordinate;
+    inRange = inRange && std::isfinite(v[i]) && std::abs(v[i]) <= most;
+  }
+  if (n != 6 || (in >> rest) || !inRange) {
     out.kind = SteerLine::Kind::Bad;
     return out;
   }

@@ -14,7 +14,8 @@ struct SteerLine {
 };
 
 /// Reads one line: blank when it holds only spaces, tabs or a carriage return; a query when it
-/// holds exactly six numbers whose sum is finite; bad otherwise.
+/// holds exactly six numbers, coordinates within ±limits::kCoordinate m and yaws within
+/// ±limits::kAngle rad; bad otherwise.
 SteerLine parseSteerLine(const std::string& line);
 
 }  // namespace pivot::app

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "collision/RectDistance.h"
 #include "scene/SceneJson.h"
 
 namespace pivot {
@@ -47,6 +48,37 @@ void checkPlacement(const Scene& scene, const CollisionWorld& world, const char*
   }
 }
 
+// Farthest the robot's walking footprint may stand from the box and still hold it, m: arms
+// reach about this far in front of the body.
+constexpr double kGraspReach = 0.5;
+
+// A listed grasp the robot could not hold: standing in the box, or out of its arms' reach.
+void checkGrasps(const Scene& scene, std::vector<SceneProblem>& out) {
+  if (scene.grasps_are_faces) return;
+  const Pose2 box{0.0, 0.0, 0.0};
+  const FloorRect boxRect = FloorRect::make(box, scene.object_sx, scene.object_sy);
+  const Rect walker = walkingFootprint(scene.robot);
+  for (std::size_t g = 0; g < scene.grasps.size(); ++g) {
+    const Pose2 robot = robotPoseForGrasp(scene, box, static_cast<int>(g));
+    const FloorRect robotRect =
+        FloorRect::make(compose(robot, walker.center), walker.sx, walker.sy);
+    const double gap = rectDistance(boxRect, robotRect);
+    const std::string key = "grasps[" + std::to_string(g) + "]";
+    char buf[160];
+    // Touching is holding; overlapping by more than a millimetre is standing in it.
+    const FloorRect inner =
+        FloorRect::make(compose(robot, walker.center), walker.sx - 0.002, walker.sy - 0.002);
+    if (rectsOverlap(boxRect, inner)) {
+      out.push_back({true, key, "the robot stands inside the box (its footprint overlaps it)"});
+    } else if (gap > kGraspReach) {
+      std::snprintf(buf, sizeof buf,
+                    "the robot stands %.3g m from the box, beyond the %.3g m its arms reach", gap,
+                    kGraspReach);
+      out.push_back({true, key, buf});
+    }
+  }
+}
+
 }  // namespace
 
 std::string SceneProblem::format(const Scene& scene) const {
@@ -64,6 +96,7 @@ std::vector<int> freeGrasps(const Scene& scene, const CollisionWorld& world, con
 
 std::vector<SceneProblem> checkScene(const Scene& scene, const CollisionWorld& world) {
   std::vector<SceneProblem> problems;
+  checkGrasps(scene, problems);
   checkPlacement(scene, world, "start", scene.start, problems);
   checkPlacement(scene, world, "goal", scene.goal, problems);
   const HeightBand band = planningBand(scene);

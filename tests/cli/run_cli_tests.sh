@@ -74,6 +74,9 @@ contains "half circle" "$out" "1.57079632679 L+"
 expect 2 "steer bad line" -- sh -c "printf '0 0 0 1 0 0\n1 2 x\n' | '$pivot' steer"
 contains "steer bad line message" "$err" "stdin:2: expected six finite numbers"
 expect 2 "steer bad radius" -- "$pivot" steer --radius -1
+expect 2 "steer radius nan" -- "$pivot" steer --radius nan
+expect 2 "steer numbers that overflow apart" -- sh -c "printf '1e308 0 0 -1e308 0 0\n' | '$pivot' steer"
+contains "steer overflow message" "$err" "stdin:1: expected six finite numbers"
 
 expect 0 "validate hand-made plan" -- "$pivot" validate tests/data/corridor.json tests/data/corridor_plan.json
 contains "validate summary" "$out" "valid: 3 segments (2 transfers, 1 transits), 1 regrasps"

@@ -17,6 +17,7 @@
 
 #include "TestFiles.h"
 #include "collision/MeshLoader.h"
+#include "collision/SceneCheck.h"
 #include "motion/Motion.h"
 #include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
@@ -129,6 +130,47 @@ TEST(HostileInput, AMeshWithANonFiniteVertexIsRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("is not a finite point"), std::string::npos) << e.what();
   }
+}
+
+// A closed mesh is a solid: a 3 x 3 x 2.1 m block sunk 0.1 m into the floor, with the start
+// and the goal inside it, is refused by the scene check, and a plan inside it by the validator.
+TEST(HostileInput, AClosedMeshIsSolidToTheCheckerAndTheValidator) {
+  test::TempDir dir;
+  std::string obj;
+  for (const double z : {-0.1, 2.0})
+    for (const auto& [x, y] : {std::pair{0.0, 0.0}, {3.0, 0.0}, {3.0, 3.0}, {0.0, 3.0}})
+      obj += "v " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
+  // Outward faces of the block (1-based vertices: bottom 1-4, top 5-8).
+  obj += "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n";
+  obj += "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  dir.write("block.obj", obj);
+  Json scene = Json::parse(R"({"format": "pivot-scene/1", "name": "solid", "bounds": [0, 0, 6, 6],
+    "object": {"size": [0.5, 0.5, 0.7]}, "start": [1.0, 1.5, 0.0], "goal": [2.0, 1.5, 0.0],
+    "obstacles": [{"name": "block", "mesh": {"file": "block.obj", "pose": [1.0, 0.0, 0.0]}}]})");
+  const std::filesystem::path file = dir.write("solid.json", dumpJson(scene));
+  const Scene loaded = loadScene(file);
+  const CollisionWorld world(loaded);
+  const std::vector<SceneProblem> problems = checkScene(loaded, world);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_TRUE(problems[0].error);
+  EXPECT_NE(problems[0].format(loaded).find("start: the box at [1, 1.5, 0] collides with 'block'"),
+            std::string::npos)
+      << problems[0].format(loaded);
+
+  Plan plan;
+  plan.scene = "solid";
+  plan.status = PlanStatus::Solved;
+  PlanSegment move;
+  for (int k = 0; k <= 100; ++k) {
+    const Pose2 box{1.0 + 0.01 * k, 1.5, 0.0};
+    move.samples.push_back(
+        {box, robotPoseForGrasp(loaded, box, 0), edgePoseForGrasp(loaded, box, 0)});
+  }
+  plan.segments.push_back(move);
+  const PlanReport report = validatePlan(loaded, world, plan);
+  ASSERT_FALSE(report.valid());
+  EXPECT_NE(report.violation->describe().find("'block'"), std::string::npos)
+      << report.violation->describe();
 }
 
 // A motion's frames are found by their own times, which a file need not space by dt.

@@ -171,6 +171,14 @@ std::vector<Case> cases() {
        ": obstacles[0].mesh.pose: expected an array of 3 numbers, got 2 elements"},
       {"planner_radius_zero", with([](Json& j) { j["planner"]["turning_radius"] = 0; }),
        ": planner.turning_radius: must be in [0.01, 100.0], got 0"},
+      {"grasp_robot_inside_box", with([](Json& j) {
+         j["grasps"] = {{0.0, 0.1, 1.5708}};
+       }),
+       ": grasps[0]: the robot stands inside the box (its footprint overlaps it)"},
+      {"grasp_out_of_reach", with([](Json& j) {
+         j["grasps"] = {{30.0, 0.0, 3.1416}};
+       }),
+       ": grasps[0]: the robot stands 29.6 m from the box, beyond the 0.5 m its arms reach"},
       // Hostile values: each would crash, hang or fail far later without its limit.
       {"format_nested_deep", replaceFirst(kBase, "\"pivot-scene/1\"", deep(100000)),
        ":2:76: nested deeper than 64 arrays and objects"},
