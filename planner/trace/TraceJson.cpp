@@ -1,4 +1,6 @@
 #include "trace/TraceJson.h"
+
+#include <tuple>
 #include "scene/AtomicFile.h"
 #include "scene/InputLimits.h"
 
@@ -100,13 +102,26 @@ class RoadmapCounts {
   explicit RoadmapCounts(int grasps)
       : nodes_(3 + static_cast<std::size_t>(grasps), 0), edges_(nodes_.size(), 0) {}
 
-  void addNode(const RoadmapRef& ref, const JsonReader& id, int value) {
+  void addNode(const RoadmapRef& ref, const JsonReader& id, int value, const Pose2& q) {
     int& n = nodes_[slot(ref)];
     if (value != n)
       id.fail("node " + std::to_string(value) + " added to the " + ref.name() +
               " roadmap, which has " + std::to_string(n) + " nodes: expected id " +
               std::to_string(n));
     ++n;
+    if (ref.kind == RoadmapRef::Kind::Regrasp) regraspPoses_.push_back(q);
+  }
+
+  /// A regrasp link's walk must join its nodes' robot poses, as the viewer draws it between
+  /// them (the nodes exist: addEdge checked them first).
+  void checkWalk(const JsonReader& walk, const PlanarPath& path, int a, int b) const {
+    for (const auto& [end, node, what] :
+         {std::tuple{path.start(), a, "start"}, {path.end(), b, "end"}}) {
+      const Pose2& q = regraspPoses_[static_cast<std::size_t>(node)];
+      if (planarDistance(end, q) > 1e-6)
+        walk.fail(std::string("its ") + what + " is not the pose of regrasp node " +
+                  std::to_string(node) + " " + describeJson(poseJson(q)));
+    }
   }
 
   void addEdge(const RoadmapRef& ref, const JsonReader& id, int value, const JsonReader& a, int va,
@@ -141,6 +156,7 @@ class RoadmapCounts {
 
   std::vector<int> nodes_;
   std::vector<int> edges_;
+  std::vector<Pose2> regraspPoses_;
 };
 
 // A walk as {"start": pose, "radius": r, "pieces": [["L+", 0.52], ["S-", 0.3],
@@ -210,7 +226,7 @@ TraceEvent readEvent(const JsonReader& r, int grasps, RoadmapCounts& counts) {
       e.id = readIndex(id);
       e.q = readPose(r.at("q"));
       e.kind = readKind(r.at("kind"));
-      counts.addNode(e.roadmap, id, e.id);
+      counts.addNode(e.roadmap, id, e.id, e.q);
       break;
     }
     case TraceEvent::Type::Edge:
@@ -237,6 +253,7 @@ TraceEvent readEvent(const JsonReader& r, int grasps, RoadmapCounts& counts) {
         r.at("length").fail("the walk is " + describeJson(e.walk.length()) + " m long, not " +
                             describeJson(e.length));
       counts.addEdge(e.roadmap, id, e.id, a, e.a, b, e.b);
+      if (e.type == TraceEvent::Type::Regrasp) counts.checkWalk(r.at("walk"), e.walk, e.a, e.b);
       break;
     }
     case TraceEvent::Type::Solution: {

@@ -115,10 +115,25 @@ TEST_P(ReaderRefuses, WithOneLineNamingThePath) {
 INSTANTIATE_TEST_SUITE_P(Hostile, ReaderRefuses, ::testing::ValuesIn(readerCases()),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// A whole circle at 0.3 m: the walk ends where it starts, on both nodes' pose.
+std::string circleTrace() {
+  const std::string circle = "1.8849555921538759";  // 2 pi 0.3
+  return replaced(
+      replaced(replaced(kTrace, "RADIUS", "0.3"), "[\"L+\", 6]", "[\"L+\", " + circle + "]"),
+      "\"length\": 6", "\"length\": " + circle);
+}
+
 TEST(HostileInput, TheTraceWithAnOrdinaryRadiusReads) {
-  EXPECT_EQ(refusal([](const std::filesystem::path& f) { loadTrace(f); },
-                    replaced(kTrace, "RADIUS", "0.3")),
-            "");
+  EXPECT_EQ(refusal([](const std::filesystem::path& f) { loadTrace(f); }, circleTrace()), "");
+}
+
+// The viewer draws a regrasp link's walk between its nodes: one that starts elsewhere (found
+// by fuzzing; replay refused it, but only after the reader had accepted it) is refused on load.
+TEST(HostileInput, ARegraspWalkOffItsNodesIsRefused) {
+  const std::string off =
+      replaced(circleTrace(), "\"walk\": {\"start\": [1, 1, 0]", "\"walk\": {\"start\": [2, 1, 0]");
+  EXPECT_EQ(refusal([](const std::filesystem::path& f) { loadTrace(f); }, off),
+            ": events[2].walk: its start is not the pose of regrasp node 0 [1.0,1.0,0.0]");
 }
 
 TEST(HostileInput, AMeshWithANonFiniteVertexIsRefused) {
