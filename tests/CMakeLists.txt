@@ -63,6 +63,8 @@ foreach(script edit_drag_save undo_redo debugger cancel motion_playback)
             --out gui_output/${script} ${PROJECT_SOURCE_DIR}/scenes/two_passages.json
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+add_test(NAME gui_cancel_crowded_scene
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/cancel_crowded.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
 add_test(NAME gui_window_smoke_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
           $<TARGET_FILE:pivot> gui --frames 120 ${PROJECT_SOURCE_DIR}/scenes/two_passages.json)

@@ -7,77 +7,94 @@ namespace pivot::app {
 PlannerJob::~PlannerJob() {
   cancel();
   join();
+  for (std::thread& t : letGo_) t.join();
 }
 
 void PlannerJob::start(const Scene& scene, const RegraspSettings& settings) {
   cancel();
   join();
-  cancel_ = false;
-  running_ = true;
-  {
-    std::lock_guard lock(mutex_);
-    progress_ = {};
-    result_.reset();
-    cancelLatency_.reset();
-  }
-  thread_ = std::thread(&PlannerJob::run, this, scene, settings);
+  dropped_.reset();
+  cancelLatency_.reset();
+  run_ = std::make_shared<Run>();
+  thread_ = std::thread(&PlannerJob::work, run_, scene, settings);
 }
 
 void PlannerJob::cancel() {
-  if (!running_ || cancel_) return;
-  std::lock_guard lock(mutex_);
-  cancelledAt_ = std::chrono::steady_clock::now();
-  cancel_ = true;
+  if (!run_) return;
+  std::unique_lock lock(run_->mutex);
+  if (run_->done || run_->cancel) return;
+  const auto asked = std::chrono::steady_clock::now();
+  run_->cancel = true;
+  const bool stopped = run_->ended.wait_for(lock, kCancelWait, [&] { return run_->done; });
+  cancelLatency_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+  if (stopped) return;
+  // Let it go: it ends by itself (it sees the cancel at its first step) into a state no one
+  // reads any more.
+  lock.unlock();
+  letGo_.push_back(std::move(thread_));
+  PlannerResult r;
+  r.cancelled = true;
+  dropped_ = std::move(r);
+  run_.reset();
 }
 
 void PlannerJob::join() {
   if (thread_.joinable()) thread_.join();
 }
 
+bool PlannerJob::running() const {
+  if (!run_) return false;
+  std::lock_guard lock(run_->mutex);
+  return !run_->done;
+}
+
 PlannerProgress PlannerJob::progress() const {
-  std::lock_guard lock(mutex_);
-  return progress_;
+  if (!run_) return {};
+  std::lock_guard lock(run_->mutex);
+  return run_->progress;
 }
 
 std::optional<PlannerResult> PlannerJob::take() {
-  if (running_) return std::nullopt;
+  if (dropped_) {
+    std::optional<PlannerResult> r = std::move(dropped_);
+    dropped_.reset();
+    return r;
+  }
+  if (!run_ || running()) return std::nullopt;
   join();
-  std::lock_guard lock(mutex_);
-  std::optional<PlannerResult> r = std::move(result_);
-  result_.reset();
+  std::lock_guard lock(run_->mutex);
+  std::optional<PlannerResult> r = std::move(run_->result);
+  run_->result.reset();
   return r;
 }
 
 std::optional<double> PlannerJob::cancelLatency() const {
-  std::lock_guard lock(mutex_);
   return cancelLatency_;
 }
 
-void PlannerJob::run(Scene scene, RegraspSettings settings) {
+void PlannerJob::work(std::shared_ptr<Run> run, Scene scene, RegraspSettings settings) {
   PlannerResult result;
   try {
     RegraspPlanner planner(scene, settings);
-    PlanningRun run =
-        runPlanning(planner, scene, settings, &cancel_, [this](const PlannerProgress& p) {
-          std::lock_guard lock(mutex_);
-          progress_ = p;
+    PlanningRun planned =
+        runPlanning(planner, scene, settings, &run->cancel, [&run](const PlannerProgress& p) {
+          std::lock_guard lock(run->mutex);
+          run->progress = p;
         });
-    result.plan = std::move(run.plan);
+    result.plan = std::move(planned.plan);
     result.events = planner.trace().events();
     result.header = {scene.name, settings.seed, static_cast<int>(scene.grasps.size()),
                      scene.planner.turning_radius};
-    std::lock_guard lock(mutex_);
-    progress_ = planner.progress();
+    std::lock_guard lock(run->mutex);
+    run->progress = planner.progress();
   } catch (const std::exception& e) {
     result.error = e.what();
   }
-  std::lock_guard lock(mutex_);
-  result.cancelled = cancel_;
-  if (cancel_)
-    cancelLatency_ =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelledAt_).count();
-  result_ = std::move(result);
-  running_ = false;
+  std::lock_guard lock(run->mutex);
+  result.cancelled = run->cancel;
+  run->result = std::move(result);
+  run->done = true;
+  run->ended.notify_all();
 }
 
 }  // namespace pivot::app

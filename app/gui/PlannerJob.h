@@ -2,6 +2,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -26,7 +28,9 @@ struct PlannerResult {
 
 /// The planner on a worker thread. The UI reads its progress and takes its result under a
 /// lock (MuJoCo simulate's pattern), so the worker never touches UI state and the UI never
-/// waits for a step.
+/// waits for a step. Each run has its own state, so a run that does not stop in time after
+/// Cancel (still building the world of a huge scene, which no step can interrupt) is let go:
+/// it finishes alone, its result dropped, and the UI is free at once.
 class PlannerJob {
  public:
   PlannerJob() = default;
@@ -34,30 +38,41 @@ class PlannerJob {
   PlannerJob& operator=(const PlannerJob&) = delete;
   ~PlannerJob();
 
-  /// Starts planning a copy of `scene`; a running job is cancelled and joined first.
+  /// Starts planning a copy of `scene`; a running job is cancelled first.
   void start(const Scene& scene, const RegraspSettings& settings);
-  /// Asks the worker to stop; it does within one planner step.
+  /// Asks the worker to stop and waits for it up to kCancelWait; one that has not stopped by
+  /// then is let go, and the job ends as cancelled with no trace.
   void cancel();
   /// Waits for the worker to end.
   void join();
 
-  bool running() const { return running_.load(); }
+  bool running() const;
   PlannerProgress progress() const;
   /// The result once the worker is done (once: later calls give nothing).
   std::optional<PlannerResult> take();
-  /// Seconds from cancel() to the worker's end, once it ended after a cancel.
+  /// Seconds from cancel() to the job's end (the worker's, or letting it go), after a cancel.
   std::optional<double> cancelLatency() const;
 
- private:
-  void run(Scene scene, RegraspSettings settings);
+  /// How long cancel() waits for the worker before letting it go.
+  static constexpr std::chrono::milliseconds kCancelWait{80};
 
+ private:
+  /// What one run's worker shares with the job: only through this, under its lock.
+  struct Run {
+    std::atomic<bool> cancel{false};
+    std::mutex mutex;
+    std::condition_variable ended;
+    bool done = false;
+    PlannerProgress progress;
+    std::optional<PlannerResult> result;
+  };
+
+  static void work(std::shared_ptr<Run> run, Scene scene, RegraspSettings settings);
+
+  std::shared_ptr<Run> run_;
   std::thread thread_;
-  std::atomic<bool> cancel_{false};
-  std::atomic<bool> running_{false};
-  mutable std::mutex mutex_;
-  PlannerProgress progress_;
-  std::optional<PlannerResult> result_;
-  std::chrono::steady_clock::time_point cancelledAt_;
+  std::vector<std::thread> letGo_;        ///< workers of runs let go, joined at the end
+  std::optional<PlannerResult> dropped_;  ///< the result of the run let go last
   std::optional<double> cancelLatency_;
 };
 
