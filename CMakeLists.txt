@@ -10,11 +10,21 @@ endif()
 
 option(PIVOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PIVOT_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(PIVOT_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(PIVOT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Undefined behaviour stops the program, so a test or a fuzzer sees it as a failure.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(PIVOT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PIVOT_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage for libFuzzer in every library; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -39,4 +49,8 @@ add_subdirectory(app)
 if(PIVOT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PIVOT_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -68,6 +68,11 @@ add_test(NAME gui_cancel_crowded_scene
 add_test(NAME gui_window_smoke_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
           $<TARGET_FILE:pivot> gui --frames 120 ${PROJECT_SOURCE_DIR}/scenes/two_passages.json)
+if(PIVOT_SANITIZE)
+  # A library the window loads and unloads before exit leaves strings LeakSanitizer can only
+  # report as "<unknown module>" (none of our frames): leaks are not checked for this one test.
+  set_tests_properties(gui_window_smoke_under_xvfb PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+endif()
 
 # Our implementations checked against well-known reference implementations.
 add_executable(pivot_oracle_tests
