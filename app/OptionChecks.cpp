@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
 
 namespace pivot::app {
@@ -20,38 +21,32 @@ std::string number(double v) {
   return buf;
 }
 
-}  // namespace
-
-CLI::Validator numberIn(double lo, double hi) {
-  const std::string range = "[" + number(lo) + ", " + number(hi) + "]";
+// A finite number that `accept` takes, described as `range` in the help and in the message.
+CLI::Validator finiteNumber(const std::function<bool(double)>& accept, const std::string& range) {
   return CLI::Validator(
-      [lo, hi, range](std::string& text) -> std::string {
+      [accept, range](std::string& text) -> std::string {
         const char* begin = text.c_str();
         char* end = nullptr;
         errno = 0;
         const double v = std::strtod(begin, &end);
         if (end == begin || *end != '\0') return "expected a number, got " + shown(text);
-        if (!std::isfinite(v) || errno == ERANGE || v < lo || v > hi)
+        if (!std::isfinite(v) || errno == ERANGE || !accept(v))
           return "must be a number in " + range + ", got " + shown(text);
         return {};
       },
       "NUMBER in " + range);
 }
 
+}  // namespace
+
+CLI::Validator numberIn(double lo, double hi) {
+  return finiteNumber([lo, hi](double v) { return v >= lo && v <= hi; },
+                      "[" + number(lo) + ", " + number(hi) + "]");
+}
+
 CLI::Validator positiveUpTo(double most) {
-  const std::string range = "(0, " + number(most) + "]";
-  return CLI::Validator(
-      [most, range](std::string& text) -> std::string {
-        const char* begin = text.c_str();
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(begin, &end);
-        if (end == begin || *end != '\0') return "expected a number, got " + shown(text);
-        if (!std::isfinite(v) || errno == ERANGE || !(v > 0.0) || v > most)
-          return "must be a number in " + range + ", got " + shown(text);
-        return {};
-      },
-      "NUMBER in " + range);
+  return finiteNumber([most](double v) { return v > 0.0 && v <= most; },
+                      "(0, " + number(most) + "]");
 }
 
 CLI::Validator integerIn(long long lo, unsigned long long hi) {
@@ -64,13 +59,14 @@ CLI::Validator integerIn(long long lo, unsigned long long hi) {
           return "expected a whole number, got " + shown(text);
         errno = 0;
         const unsigned long long magnitude = std::strtoull(digits.c_str(), nullptr, 10);
-        const bool tooBig = errno == ERANGE || magnitude > hi;
-        const bool tooSmall =
-            negative && magnitude != 0 &&
-            (lo >= 0 || magnitude > static_cast<unsigned long long>(-(lo + 1)) + 1);
-        if (tooBig && !negative)
-          return "must be a whole number in " + range + ", got " + shown(text);
-        if (tooSmall) return "must be a whole number in " + range + ", got " + shown(text);
+        // -m is below lo when m > -lo, written as m - 1 > -(lo + 1) so that no value overflows;
+        // "-0" is 0.
+        const bool belowZero = negative && magnitude != 0;
+        const bool outside =
+            belowZero ? lo >= 0 || magnitude - 1 > static_cast<unsigned long long>(-(lo + 1))
+                      : errno == ERANGE || magnitude > hi ||
+                            (lo > 0 && magnitude < static_cast<unsigned long long>(lo));
+        if (outside) return "must be a whole number in " + range + ", got " + shown(text);
         return {};
       },
       "INT in " + range);

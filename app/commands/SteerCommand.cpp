@@ -19,7 +19,7 @@ void addSteerCommand(CLI::App& app, CommandRun& run) {
                                      "'length word' for each");
   sub->add_option("--radius", *radius, "turning radius, meters")
       ->capture_default_str()
-      ->check(numberIn(limits::kMinTurningRadius, 1e6));
+      ->check(numberIn(limits::kMinTurningRadius, limits::kMaxTurningRadius));
   sub->callback([&run, radius] {
     run = [radius] {
       const ReedsSheppSteering steering(*radius);

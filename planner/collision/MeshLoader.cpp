@@ -84,7 +84,7 @@ void collect(const std::filesystem::path& file, const aiScene* scene, const aiNo
     // A mesh drawn by many nodes counts once per node.
     if (out.triangles.size() + mesh->mNumFaces > limits::kMeshTriangles)
       throw InputError(file.string() + ": more than " + std::to_string(limits::kMeshTriangles) +
-                       " triangles, the most a scene's meshes may have");
+                       " triangles, the most a mesh file may have");
     index.resize(mesh->mNumVertices);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D p = transform * mesh->mVertices[v];

@@ -59,18 +59,16 @@ void checkGrasps(const Scene& scene, std::vector<SceneProblem>& out) {
   const FloorRect boxRect = FloorRect::make(box, scene.object_sx, scene.object_sy);
   const Rect walker = walkingFootprint(scene.robot);
   for (std::size_t g = 0; g < scene.grasps.size(); ++g) {
-    const Pose2 robot = robotPoseForGrasp(scene, box, static_cast<int>(g));
-    const FloorRect robotRect =
-        FloorRect::make(compose(robot, walker.center), walker.sx, walker.sy);
-    const double gap = rectDistance(boxRect, robotRect);
+    const Pose2 at = compose(robotPoseForGrasp(scene, box, static_cast<int>(g)), walker.center);
     const std::string key = "grasps[" + std::to_string(g) + "]";
-    char buf[160];
     // Touching is holding; overlapping by more than a millimetre is standing in it.
-    const FloorRect inner =
-        FloorRect::make(compose(robot, walker.center), walker.sx - 0.002, walker.sy - 0.002);
-    if (rectsOverlap(boxRect, inner)) {
+    if (rectsOverlap(boxRect, FloorRect::make(at, walker.sx - 0.002, walker.sy - 0.002))) {
       out.push_back({true, key, "the robot stands inside the box (its footprint overlaps it)"});
-    } else if (gap > kGraspReach) {
+      continue;
+    }
+    const double gap = rectDistance(boxRect, FloorRect::make(at, walker.sx, walker.sy));
+    if (gap > kGraspReach) {
+      char buf[160];
       std::snprintf(buf, sizeof buf,
                     "the robot stands %.3g m from the box, beyond the %.3g m its arms reach", gap,
                     kGraspReach);

@@ -1,9 +1,10 @@
 #include "motion/MotionJson.h"
-#include "scene/AtomicFile.h"
-#include "scene/InputLimits.h"
 
 #include <charconv>
 #include <cmath>
+
+#include "scene/AtomicFile.h"
+#include "scene/InputLimits.h"
 
 namespace pivot {
 

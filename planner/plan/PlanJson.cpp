@@ -1,4 +1,5 @@
 #include "plan/PlanJson.h"
+
 #include "scene/AtomicFile.h"
 #include "scene/InputLimits.h"
 
@@ -62,7 +63,7 @@ Plan parsePlan(const Json& doc, const std::string& file) {
   if (auto v = root.find("seed")) plan.seed = v->unsignedInteger();
   if (auto v = root.find("planning_time_s")) plan.planning_time_s = v->nonNegative();
   if (auto v = root.find("turning_radius"))
-    plan.turning_radius = v->inRange(limits::kMinTurningRadius, 1e6);
+    plan.turning_radius = v->inRange(limits::kMinTurningRadius, limits::kMaxTurningRadius);
   if (auto v = root.find("stats")) {
     v->expectObject();
     plan.stats = v->value();

@@ -252,8 +252,7 @@ std::optional<std::string> planMismatch(const Scene& scene, const Plan& plan) {
   for (std::size_t i = 0; i < plan.segments.size(); ++i) {
     const PlanSegment& s = plan.segments[i];
     const bool transfer = s.type == PlanSegment::Type::Transfer;
-    for (const int g :
-         transfer ? std::vector<int>{s.grasp} : std::vector<int>{s.from_grasp, s.to_grasp})
+    for (const int g : {transfer ? s.grasp : s.from_grasp, transfer ? s.grasp : s.to_grasp})
       if (g < 0 || g >= grasps)
         return "segments[" + std::to_string(i) + "] uses grasp " + std::to_string(g) +
                " but the scene has " + std::to_string(grasps) + " grasps (0.." +

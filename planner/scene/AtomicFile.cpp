@@ -62,6 +62,31 @@ std::filesystem::path followLinks(const std::filesystem::path& file) {
   fail(file, "too many levels of symbolic links");
 }
 
+// The folder a file is in ("." for a bare name).
+std::filesystem::path folderOf(const std::filesystem::path& file) {
+  return file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+}
+
+// What a (link-followed) path names, for deciding how to write it.
+enum class Kind { Missing, Regular, Stream, Directory, Other };
+
+Kind kindOf(const std::filesystem::path& file, const std::filesystem::path& target, mode_t* mode) {
+  struct stat st {};
+  if (::stat(target.c_str(), &st) != 0) {
+    if (errno != ENOENT) fail(file, errnoText());
+    return Kind::Missing;
+  }
+  *mode = st.st_mode & 07777;
+  if (S_ISREG(st.st_mode)) return Kind::Regular;
+  if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return Kind::Stream;
+  if (S_ISDIR(st.st_mode)) return Kind::Directory;
+  return Kind::Other;
+}
+
+[[noreturn]] void refuse(const std::filesystem::path& file, Kind kind) {
+  fail(file, kind == Kind::Directory ? "is a directory" : "not a regular file, a device or a FIFO");
+}
+
 void writeInto(const std::filesystem::path& file, const std::filesystem::path& target,
                std::string_view bytes) {
   Fd out{::open(target.c_str(), O_WRONLY | O_CLOEXEC)};
@@ -73,8 +98,7 @@ void writeInto(const std::filesystem::path& file, const std::filesystem::path& t
 void replace(const std::filesystem::path& file, const std::filesystem::path& target,
              std::string_view bytes, std::optional<mode_t> keep) {
   const mode_t mode = keep.value_or(0666);  // a new file gets what the umask allows
-  const std::filesystem::path folder =
-      target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  const std::filesystem::path folder = folderOf(target);
   const std::filesystem::path named =
       target.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
   Fd out{::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, mode)};
@@ -104,37 +128,31 @@ void replace(const std::filesystem::path& file, const std::filesystem::path& tar
 void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes) {
   if (file.empty()) throw InputError("cannot write: empty file name");
   const std::filesystem::path target = followLinks(file);
-  struct stat st {};
-  if (::stat(target.c_str(), &st) != 0) {
-    if (errno != ENOENT) fail(file, errnoText());
-    replace(file, target, bytes, std::nullopt);
-    return;
-  }
-  if (S_ISREG(st.st_mode)) {
-    replace(file, target, bytes, st.st_mode & 07777);
-  } else if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
-    writeInto(file, target, bytes);
-  } else if (S_ISDIR(st.st_mode)) {
-    fail(file, "is a directory");
-  } else {
-    fail(file, "not a regular file, a device or a FIFO");
+  mode_t mode = 0;
+  switch (const Kind kind = kindOf(file, target, &mode)) {
+    case Kind::Missing:
+      return replace(file, target, bytes, std::nullopt);
+    case Kind::Regular:
+      return replace(file, target, bytes, mode);
+    case Kind::Stream:
+      return writeInto(file, target, bytes);
+    default:
+      refuse(file, kind);
   }
 }
 
 void checkWritable(const std::filesystem::path& file) {
   if (file.empty()) throw InputError("cannot write: empty file name");
   const std::filesystem::path target = followLinks(file);
-  struct stat st {};
-  if (::stat(target.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) fail(file, "is a directory");
-    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
-      if (::access(target.c_str(), W_OK) != 0) fail(file, errnoText());
-      return;
-    }
-    if (!S_ISREG(st.st_mode)) fail(file, "not a regular file, a device or a FIFO");
+  mode_t mode = 0;
+  const Kind kind = kindOf(file, target, &mode);
+  if (kind == Kind::Stream) {
+    if (::access(target.c_str(), W_OK) != 0) fail(file, errnoText());
+    return;
   }
-  const std::filesystem::path folder =
-      target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  if (kind != Kind::Missing && kind != Kind::Regular) refuse(file, kind);
+  const std::filesystem::path folder = folderOf(target);
+  struct stat st {};
   if (::stat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     fail(file, "no folder " + folder.string());
   if (::access(folder.c_str(), W_OK) != 0)

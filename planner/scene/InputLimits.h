@@ -34,6 +34,8 @@ inline constexpr double kSceneMaxTurningRadius = 100.0;
 /// Smallest turning radius of a steered curve, m: sampling a curve costs its turning angle, so
 /// a radius far below any robot's would cost unbounded points.
 inline constexpr double kMinTurningRadius = 0.001;
+/// Largest turning radius of a steered curve in a plan or a trace, m (as large as a coordinate).
+inline constexpr double kMaxTurningRadius = kCoordinate;
 /// Points one drawn curve is sampled into at most, whatever its length and radius.
 inline constexpr int kCurvePoints = 4096;
 

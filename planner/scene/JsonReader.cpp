@@ -1,12 +1,11 @@
 #include "scene/JsonReader.h"
 
-#include "scene/InputLimits.h"
-
-#include <unistd.h>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <system_error>
+
+#include "scene/InputLimits.h"
 
 namespace pivot {
 

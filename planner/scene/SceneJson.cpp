@@ -1,10 +1,10 @@
 #include "scene/SceneJson.h"
 
-#include "scene/AtomicFile.h"
-#include "scene/InputLimits.h"
-
 #include <initializer_list>
 #include <system_error>
+
+#include "scene/AtomicFile.h"
+#include "scene/InputLimits.h"
 
 namespace pivot {
 

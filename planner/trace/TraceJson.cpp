@@ -1,18 +1,16 @@
 #include "trace/TraceJson.h"
 
-#include <tuple>
-#include "scene/AtomicFile.h"
-#include "scene/InputLimits.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+
+#include "scene/AtomicFile.h"
+#include "scene/InputLimits.h"
 
 namespace pivot {
 
 namespace {
-
-constexpr int kMaxGrasps = static_cast<int>(limits::kGrasps);
 
 const char* typeName(TraceEvent::Type type) {
   switch (type) {
@@ -182,7 +180,8 @@ Json walkJson(const PlanarPath& walk) {
 
 PlanarPath readWalk(const JsonReader& r) {
   r.expectObject();
-  const double radius = r.at("radius").inRange(limits::kMinTurningRadius, 1e6);
+  const double radius =
+      r.at("radius").inRange(limits::kMinTurningRadius, limits::kMaxTurningRadius);
   PlanarPath walk(readPose(r.at("start")), radius);
   const JsonReader pieces = r.at("pieces");
   const std::size_t count = pieces.expectArrayOfAtMost(limits::kWalkPieces, "pieces");
@@ -364,10 +363,11 @@ TraceFile parseTrace(const Json& doc, const std::string& file) {
   out.header.seed = root.at("seed").unsignedInteger();
   const JsonReader grasps = root.at("grasps");
   const std::int64_t g = grasps.integer();
-  if (g < 0 || g > kMaxGrasps)
+  if (g < 0 || g > static_cast<std::int64_t>(limits::kGrasps))
     grasps.fail("must be a number of grasps >= 0, got " + describeJson(grasps.value()));
   out.header.grasps = static_cast<int>(g);
-  out.header.turning_radius = root.at("turning_radius").inRange(limits::kMinTurningRadius, 1e6);
+  out.header.turning_radius =
+      root.at("turning_radius").inRange(limits::kMinTurningRadius, limits::kMaxTurningRadius);
 
   const JsonReader events = root.at("events");
   const std::size_t n = events.expectArrayOfAtMost(limits::kTraceEvents, "events");

@@ -203,6 +203,8 @@ contains "time limit nan message" "$err" "--time-limit: must be a number in (0, 
 expect 2 "negative seed" -- "$pivot" plan scenes/open_room.json --seed -1 --out "$tmp/h.json"
 contains "negative seed message" "$err" "--seed: must be a whole number in [0, 18446744073709551615], got '-1'"
 expect 2 "motion dt nan" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --dt nan --out "$tmp/h.json"
+expect 2 "no runs" -- "$pivot" bench scenes/open_room.json --runs 0
+contains "no runs message" "$err" "--runs: must be a whole number in [1, 1000000], got '0'"
 expect 2 "huge runs, briefly named" -- "$pivot" bench scenes/open_room.json --runs "1$(printf '0%.0s' $(seq 1 308))"
 [ "${#err}" -lt 200 ] || fail "a range error repeats the whole number: $err"
 expect 2 "plan into a folder" -- "$pivot" plan scenes/open_room.json --out "$tmp"

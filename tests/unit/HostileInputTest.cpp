@@ -53,7 +53,9 @@ std::string refusal(const std::function<void(const std::filesystem::path&)>& rea
 struct ReaderCase {
   const char* name;
   std::function<void(const std::filesystem::path&)> read;
-  std::string text;
+  // The file's contents, made when the case runs (some are megabytes, and every test process
+  // builds the table at start-up).
+  std::function<std::string()> text;
   std::string expected;  // the message after the file name
 };
 
@@ -79,24 +81,29 @@ std::vector<ReaderCase> readerCases() {
   const auto plan = [](const std::filesystem::path& f) { loadPlan(f); };
   const auto trace = [](const std::filesystem::path& f) { loadTrace(f); };
   const auto motion = [](const std::filesystem::path& f) { loadMotion(f); };
-  const std::string deepFormat = R"({"format": )" + deep(100000) + "}";
+  const auto deepFormat = [] { return R"({"format": )" + deep(100000) + "}"; };
+  // The hand-made plan with one replacement.
+  const auto planWith = [](std::string what, std::string by) {
+    return [what, by] { return replaced(planText(), what, by); };
+  };
   return {
       {"plan_format_deep", plan, deepFormat, ":1:75: nested deeper than 64 arrays and objects"},
       {"trace_format_deep", trace, deepFormat, ":1:75: nested deeper than 64 arrays and objects"},
       {"motion_format_deep", motion, deepFormat, ":1:75: nested deeper than 64 arrays and objects"},
       {"plan_stats_deep", plan,
-       replaced(planText(), "\"stats\": {", "\"stats\": {\"x\": " + deep(1000000) + ", "),
+       [] {
+         return replaced(planText(), "\"stats\": {", "\"stats\": {\"x\": " + deep(1000000) + ", ");
+       },
        "nested deeper than 64 arrays and objects"},
       {"plan_format_not_a_string_is_shown_briefly", plan,
-       R"({"format": ")" + std::string(1000, 'x') + "\"}",
+       [] { return R"({"format": ")" + std::string(1000, 'x') + "\"}"; },
        ": format: unknown format \"" + std::string(36, 'x') + "..., expected \"pivot-plan/1\""},
-      {"trace_walk_radius_tiny", trace, replaced(kTrace, "RADIUS", "1e-7"),
+      {"trace_walk_radius_tiny", trace, [] { return replaced(kTrace, "RADIUS", "1e-7"); },
        ": events[2].walk.radius: must be in [0.001, 1000000.0], got 1e-07"},
       {"plan_turning_radius_tiny", plan,
-       replaced(planText(), "\"turning_radius\": 0.5", "\"turning_radius\": 1e-300"),
+       planWith("\"turning_radius\": 0.5", "\"turning_radius\": 1e-300"),
        ": turning_radius: must be in [0.001, 1000000.0], got 1e-300"},
-      {"plan_yaw_huge", plan,
-       replaced(planText(), "\"object\":[2.0,2.0,0.0]", "\"object\":[2.0,2.0,1e300]"),
+      {"plan_yaw_huge", plan, planWith("\"object\":[2.0,2.0,0.0]", "\"object\":[2.0,2.0,1e300]"),
        ".object[2]: must be in [-1000.0, 1000.0], got 1e+300"},
   };
 }
@@ -105,7 +112,7 @@ class ReaderRefuses : public ::testing::TestWithParam<ReaderCase> {};
 
 TEST_P(ReaderRefuses, WithOneLineNamingThePath) {
   const ReaderCase& c = GetParam();
-  const std::string message = refusal(c.read, c.text);
+  const std::string message = refusal(c.read, c.text());
   EXPECT_NE(message.find(c.expected), std::string::npos)
       << "message:  " << message << "\nexpected: ..." << c.expected;
   EXPECT_EQ(message.find('\n'), std::string::npos);

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <random>
+#include <type_traits>
 
 #include "TestFiles.h"
 #include "collision/CollisionWorld.h"
@@ -47,9 +48,19 @@ Json base() {
   return Json::parse(kBase);
 }
 
+// A scene file's contents, made when the case runs: some are megabytes, and the table is built
+// by every test process at start-up.
+struct Text {
+  Text(const char* text) : Text(std::string(text)) {}
+  Text(std::string text) : make([t = std::move(text)] { return t; }) {}
+  template <class F, class = std::enable_if_t<std::is_invocable_r_v<std::string, F>>>
+  Text(F f) : make(std::move(f)) {}
+  std::function<std::string()> make;
+};
+
 struct Case {
   const char* name;
-  std::string text;      // the scene file's contents
+  Text text;             // the scene file's contents
   std::string expected;  // the message after "case.json"
 };
 
@@ -58,10 +69,12 @@ std::string deep(std::size_t n) {
   return std::string(n, '[') + std::string(n, ']');
 }
 
-std::string with(const std::function<void(Json&)>& edit) {
-  Json j = base();
-  edit(j);
-  return j.dump(2);
+std::function<std::string()> with(std::function<void(Json&)> edit) {
+  return [edit = std::move(edit)] {
+    Json j = base();
+    edit(j);
+    return j.dump(2);
+  };
 }
 
 std::vector<Case> cases() {
@@ -137,7 +150,7 @@ std::vector<Case> cases() {
          j["obstacles"] = {{"a", 1}};
        }),
        ": obstacles: expected an array, got an object"},
-      {"obstacle_both_shapes", with([&](Json& j) {
+      {"obstacle_both_shapes", with([=](Json& j) {
          j["obstacles"][0]["mesh"] = {{"file", column}};
        }),
        ": obstacles[0]: expected exactly one of \"box\" or \"mesh\""},
@@ -153,19 +166,19 @@ std::vector<Case> cases() {
          j["obstacles"][0] = {{"name", "m"}, {"mesh", {{"file", "nope/missing.obj"}}}};
        }),
        ": obstacles[0].mesh.file: mesh file 'nope/missing.obj' not found"},
-      {"mesh_unreadable", with([&](Json& j) {
+      {"mesh_unreadable", with([=](Json& j) {
          j["obstacles"][0] = {{"name", "m"}, {"mesh", {{"file", garbage}}}};
        }),
        ": obstacles[0].mesh.file: " + garbage + ": assimp cannot read it: "},
-      {"mesh_without_triangles", with([&](Json& j) {
+      {"mesh_without_triangles", with([=](Json& j) {
          j["obstacles"][0] = {{"name", "m"}, {"mesh", {{"file", noTriangles}}}};
        }),
        ": obstacles[0].mesh.file: " + noTriangles + ": the mesh has no triangles"},
-      {"mesh_scale_zero", with([&](Json& j) {
+      {"mesh_scale_zero", with([=](Json& j) {
          j["obstacles"][0] = {{"name", "m"}, {"mesh", {{"file", column}, {"scale", 0}}}};
        }),
        ": obstacles[0].mesh.scale: must be > 0, got 0"},
-      {"mesh_pose_short", with([&](Json& j) {
+      {"mesh_pose_short", with([=](Json& j) {
          j["obstacles"][0] = {{"name", "m"}, {"mesh", {{"file", column}, {"pose", {1, 2}}}}};
        }),
        ": obstacles[0].mesh.pose: expected an array of 3 numbers, got 2 elements"},
@@ -180,11 +193,13 @@ std::vector<Case> cases() {
        }),
        ": grasps[0]: the robot stands 29.6 m from the box, beyond the 0.5 m its arms reach"},
       // Hostile values: each would crash, hang or fail far later without its limit.
-      {"format_nested_deep", replaceFirst(kBase, "\"pivot-scene/1\"", deep(100000)),
+      {"format_nested_deep", [] { return replaceFirst(kBase, "\"pivot-scene/1\"", deep(100000)); },
        ":2:76: nested deeper than 64 arrays and objects"},
       {"unknown_field_nested_deep",
-       replaceFirst(kBase, "\"name\": \"base\",",
-                    "\"name\": \"base\", \"x\": " + deep(1000000) + ","),
+       [] {
+         return replaceFirst(kBase, "\"name\": \"base\",",
+                             "\"name\": \"base\", \"x\": " + deep(1000000) + ",");
+       },
        ":3:87: nested deeper than 64 arrays and objects"},
       {"seed_nested_deep",
        with([](Json& j) { j["planner"]["seed"] = Json::array({Json::array()}); }),
@@ -240,7 +255,7 @@ std::vector<Case> cases() {
          j["goal"] = {0.1, 2.0, 0.0};
        }),
        ": goal: the box at [0.1, 2, 0] collides with 'bounds'"},
-      {"start_mesh_collides", with([&](Json& j) {
+      {"start_mesh_collides", with([=](Json& j) {
          j["obstacles"][0] = {{"name", "col"},
                               {"mesh", {{"file", column}, {"pose", {2.3, 2.0, 0.0}}}}};
        }),
@@ -259,7 +274,7 @@ class SceneErrorTest : public ::testing::TestWithParam<Case> {};
 TEST_P(SceneErrorTest, NamesFilePathAndProblem) {
   test::TempDir dir;
   const Case& c = GetParam();
-  const std::filesystem::path file = dir.write("case.json", c.text);
+  const std::filesystem::path file = dir.write("case.json", c.text.make());
   const std::string message = firstError(file);
   const std::string expected = file.string() + c.expected;
   EXPECT_EQ(message.rfind(expected, 0), 0u)
@@ -285,7 +300,7 @@ TEST(SceneError, MissingFileIsNamed) {
 TEST(SceneError, MissingRobotModelIsAWarningOnly) {
   test::TempDir dir;
   const std::filesystem::path file =
-      dir.write("case.json", with([](Json& j) { j["robot"]["model"] = "no/such/robot.urdf"; }));
+      dir.write("case.json", with([](Json& j) { j["robot"]["model"] = "no/such/robot.urdf"; })());
   Scene scene = loadScene(file);
   CollisionWorld world(scene);
   const auto problems = checkScene(scene, world);
