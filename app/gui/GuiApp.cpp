@@ -179,7 +179,10 @@ void GuiApp::takePlannerResult() {
   if (r->cancelled) {
     state_.plan.reset();
     state_.planMessage =
-        "cancelled after " + std::to_string(state_.events.size()) + " trace events";
+        r->letGo
+            ? "cancelled; the planner had not stopped within " +
+                  std::to_string(PlannerJob::kCancelWait.count()) + " ms, so its trace was dropped"
+            : "cancelled after " + std::to_string(state_.events.size()) + " trace events";
   } else if (r->plan.status == PlanStatus::Solved) {
     state_.plan = std::move(r->plan);
     state_.planMessage = "solved with " + std::to_string(state_.plan->regrasps()) +

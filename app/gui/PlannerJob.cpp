@@ -34,6 +34,7 @@ void PlannerJob::cancel() {
   letGo_.push_back(std::move(thread_));
   PlannerResult r;
   r.cancelled = true;
+  r.letGo = true;
   dropped_ = std::move(r);
   run_.reset();
 }

@@ -23,7 +23,8 @@ struct PlannerResult {
   std::vector<TraceEvent> events;
   TraceHeader header;
   bool cancelled = false;
-  std::string error;  ///< the planner could not start (a scene it cannot build), else empty
+  bool letGo = false;  ///< cancelled, and let go before it stopped: no plan, no trace
+  std::string error;   ///< the planner could not start (a scene it cannot build), else empty
 };
 
 /// The planner on a worker thread. The UI reads its progress and takes its result under a
