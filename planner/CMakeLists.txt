@@ -24,6 +24,7 @@ add_library(pivot_planner
   plan/PlanJson.cpp
   plan/PlanValidator.cpp
   plan/PlanPlayback.cpp
+  plan/MotionTime.cpp
   regrasp/ConfigurationSampler.cpp
   regrasp/WalkRoadmap.cpp
   regrasp/PassageGaps.cpp
@@ -31,6 +32,7 @@ add_library(pivot_planner
   regrasp/MultiplexedRoadmaps.cpp
   regrasp/PlanExtraction.cpp
   regrasp/Reachability.cpp
+  regrasp/TransferConnect.cpp
   regrasp/RegraspPlanner.cpp
   optimize/PlanOptimizer.cpp
   optimize/PlanningRun.cpp

@@ -19,6 +19,7 @@ add_executable(pivot_unit_tests
   unit/MotionValidatorTest.cpp
   unit/PlanValidatorTest.cpp
   unit/RegraspPlannerTest.cpp
+  unit/TransferConnectTest.cpp
   unit/RoadmapTest.cpp
   unit/TraceTest.cpp
   unit/WalkRoadmapTest.cpp

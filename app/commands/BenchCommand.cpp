@@ -17,6 +17,7 @@
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
 #include "optimize/PlanningRun.h"
+#include "plan/MotionTime.h"
 #include "plan/PlanValidator.h"
 #include "scene/AtomicFile.h"
 #include "scene/JsonReader.h"
@@ -41,6 +42,7 @@ struct RunResult {
   double time_s = 0.0;
   int regrasps = 0;
   double length_m = 0.0;  // box path plus walks
+  double motion_s = 0.0;  // estimated seconds of robot motion
   int object_nodes = 0, grasp_nodes = 0, grasp_edges = 0, regrasp_links = 0, walk_nodes = 0;
   std::uint64_t collision_queries = 0;
   std::string message;
@@ -86,12 +88,13 @@ RunResult runOne(const Scene& scene, const RegraspSettings& base, std::uint64_t 
     r.valid = report.valid();
     r.regrasps = run.plan.regrasps();
     r.length_m = report.object_path_m + report.walk_m;
+    r.motion_s = planMotionSeconds(run.plan, settings.motion_time);
   }
   return r;
 }
 
 Json summaryJson(const SceneBench& b) {
-  std::vector<double> times, regrasps, lengths, nodes, queries;
+  std::vector<double> times, regrasps, lengths, motions, nodes, queries;
   int solved = 0, invalid = 0;
   for (const RunResult& r : b.runs) {
     times.push_back(r.time_s);
@@ -102,6 +105,7 @@ Json summaryJson(const SceneBench& b) {
     invalid += r.valid ? 0 : 1;
     regrasps.push_back(r.regrasps);
     lengths.push_back(r.length_m);
+    motions.push_back(r.motion_s);
   }
   Json s = Json::object();
   s["runs"] = b.runs.size();
@@ -115,6 +119,7 @@ Json summaryJson(const SceneBench& b) {
                    {"median", quantile(regrasps, 0.5)},
                    {"max", quantile(regrasps, 1)}};
   s["path_length_m_median"] = quantile(lengths, 0.5);
+  s["motion_time_s_median"] = quantile(motions, 0.5);
   s["nodes_median"] = quantile(nodes, 0.5);
   s["queries_median"] = quantile(queries, 0.5);
   s["wall_s"] = b.wall_s;
@@ -129,7 +134,7 @@ void printSummary(const SceneBench& b, const BenchArgs& args, std::ostream& out)
                 "  solved    %d/%zu%s\n"
                 "  time      min %.2f s  median %.2f s  p95 %.2f s  max %.2f s\n"
                 "  regrasps  median %.0f (%.0f..%.0f)\n"
-                "  path      median %.1f m (box path + walks)\n"
+                "  path      median %.1f m (box path + walks), about %.0f s of motion\n"
                 "  nodes     median %.0f (object + grasp roadmaps + walking roadmap)\n"
                 "  queries   median %.0f (collision + distance)\n",
                 b.name.c_str(), args.planner.method.c_str(), b.runs.size(), args.threads,
@@ -141,7 +146,8 @@ void printSummary(const SceneBench& b, const BenchArgs& args, std::ostream& out)
                 s["time_s"]["p95"].get<double>(), s["time_s"]["max"].get<double>(),
                 s["regrasps"]["median"].get<double>(), s["regrasps"]["min"].get<double>(),
                 s["regrasps"]["max"].get<double>(), s["path_length_m_median"].get<double>(),
-                s["nodes_median"].get<double>(), s["queries_median"].get<double>());
+                s["motion_time_s_median"].get<double>(), s["nodes_median"].get<double>(),
+                s["queries_median"].get<double>());
   out << buf;
 }
 
@@ -271,6 +277,7 @@ int runBench(const BenchArgs& args) {
                           {"time_s", r.time_s},
                           {"regrasps", r.regrasps},
                           {"path_length_m", r.length_m},
+                          {"motion_time_s", r.motion_s},
                           {"object_nodes", r.object_nodes},
                           {"grasp_nodes", r.grasp_nodes},
                           {"regrasp_links", r.regrasp_links},

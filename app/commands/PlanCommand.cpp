@@ -9,6 +9,7 @@
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
 #include "optimize/PlanningRun.h"
+#include "plan/MotionTime.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
 #include "scene/AtomicFile.h"
@@ -100,9 +101,10 @@ int runPlan(const PlanArgs& args) {
   const PlanReport report = validatePlan(scene, planner.world(), plan);
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "%s: solved with %d regrasps in %.2f s: box path %.2f m, walk %.2f m (%s)",
+                "%s: solved with %d regrasps in %.2f s: box path %.2f m, walk %.2f m, about %.0f s "
+                "of motion (%s)",
                 scene.name.c_str(), plan.regrasps(), seconds, report.object_path_m, report.walk_m,
-                out.c_str());
+                planMotionSeconds(plan, settings.motion_time), out.c_str());
   std::cout << buf << "\n";
   return kOk;
 }

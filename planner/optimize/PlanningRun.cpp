@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "plan/MotionTime.h"
 #include "plan/PlanValidator.h"
 
 namespace pivot {
@@ -36,6 +37,7 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
   run.plan.stats["unoptimized_length_m"] = run.optimization.length_before;
   run.plan.stats["shortcuts"] = run.optimization.shortcuts;
   run.plan.stats["merged_regrasps"] = run.optimization.merged_regrasps;
+  run.plan.stats["motion_time_s"] = planMotionSeconds(run.plan, settings.motion_time);
   return run;
 }
 

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <queue>
 
+#include "plan/MotionTime.h"
+
 namespace pivot {
 
 MultiplexedRoadmaps::MultiplexedRoadmaps(const Scene& scene, const CollisionWorld& world,
@@ -32,6 +34,7 @@ MultiplexedRoadmaps::MultiplexedRoadmaps(const Scene& scene, const CollisionWorl
   grids_.assign(static_cast<std::size_t>(n), PlanarGrid(1.0));
   regraspNode_.resize(static_cast<std::size_t>(n));
   graspNodeOfObject_.resize(static_cast<std::size_t>(n));
+  carrySeconds_.resize(static_cast<std::size_t>(n));
   global_.resize(static_cast<std::size_t>(n));
 }
 
@@ -51,8 +54,9 @@ PlanarPath MultiplexedRoadmaps::transferPath(int g, int a, int b) const {
   for (const int e : r.incident(a)) {
     const RoadmapEdge& edge = r.edge(e);
     if (edge.a == b && edge.b == a)
-      return steering_->path(edgePoseForGrasp(*scene_, r.node(b).q, g),
-                             edgePoseForGrasp(*scene_, r.node(a).q, g))
+      return steering_
+          ->path(edgePoseForGrasp(*scene_, r.node(b).q, g),
+                 edgePoseForGrasp(*scene_, r.node(a).q, g))
           .reversed();
   }
   return steering_->path(edgePoseForGrasp(*scene_, r.node(a).q, g),
@@ -64,6 +68,8 @@ bool MultiplexedRoadmaps::tryEdge(int g, int node, int m) {
   const PlanarPath path = transferPath(g, node, m);
   if (!validator_->validate(heldInEdgeFrame_[static_cast<std::size_t>(g)], path)) return false;
   const int e = r.addEdge(node, m, path.length(), path.word());
+  carrySeconds_[static_cast<std::size_t>(g)].push_back(
+      carrySeconds(settings_->motion_time, pathExtent(path)));
   components_.unite(globalId({g, node}), globalId({g, m}));
   if (trace_) trace_->edge({RoadmapRef::Kind::Grasp, g}, e, node, m, path.word(), path.length());
   return true;
@@ -131,25 +137,90 @@ std::optional<PlanarPath> MultiplexedRoadmaps::walkAround(const Pose2& q, int fr
   return std::nullopt;
 }
 
+int MultiplexedRoadmaps::addGraspNode(int g, const Pose2& q, NodeKind kind) {
+  const int node = grasp_[static_cast<std::size_t>(g)].addNode(q, kind);
+  grids_[static_cast<std::size_t>(g)].insert(node, q.x, q.y);
+  global_[static_cast<std::size_t>(g)].push_back(components_.add());
+  globalNodes_.push_back({g, node});
+  // Every grasp node stands for a robot pose where a regrasp could start.
+  const Pose2 robot = robotPoseForGrasp(*scene_, q, g);
+  const int rn = regrasp_.addNode(robot, kind);
+  regraspNode_[static_cast<std::size_t>(g)].push_back(rn);
+  regraspOwner_.push_back({g, node});
+  if (trace_) {
+    trace_->node({RoadmapRef::Kind::Grasp, g}, node, q, kind);
+    trace_->node({RoadmapRef::Kind::Regrasp, 0}, rn, robot, kind);
+  }
+  return node;
+}
+
+bool MultiplexedRoadmaps::addTransferChain(int g, int from, int to,
+                                           const TransferConnect::Chain& chain) {
+  std::vector<int> nodes{from};
+  for (std::size_t i = 1; i + 1 < chain.boxes.size(); ++i)
+    nodes.push_back(addGraspNode(g, chain.boxes[i], NodeKind::Diffusion));
+  nodes.push_back(to);
+  bool whole = true;
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+    whole = (chain.forward[i] ? tryEdge(g, nodes[i], nodes[i + 1])
+                              : tryEdge(g, nodes[i + 1], nodes[i])) &&
+            whole;
+  }
+  return whole;
+}
+
+std::vector<int> MultiplexedRoadmaps::nodesNear(int g, const Pose2& q, double radius) const {
+  std::vector<int> near, out;
+  grids_[static_cast<std::size_t>(g)].near(q.x, q.y, radius, near);
+  const Roadmap& r = grasp_[static_cast<std::size_t>(g)];
+  for (int n : near)
+    if (planarDistance(r.node(n).q, q) <= radius) out.push_back(n);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool MultiplexedRoadmaps::linkRegrasp(const GraspNode& a, const GraspNode& b, const Pose2& q,
+                                      const PrismPart& box, bool always) {
+  const int ga = globalId(a), gb = globalId(b);
+  const int ra = regraspNode_[static_cast<std::size_t>(a.grasp)][static_cast<std::size_t>(a.node)];
+  const int rb = regraspNode_[static_cast<std::size_t>(b.grasp)][static_cast<std::size_t>(b.node)];
+  std::optional<PlanarPath> walk = walkAround(q, a.grasp, b.grasp, box);
+  if (!walk) {
+    if (!always && components_.find(ga) == components_.find(gb)) return false;
+    walk = walks_->query(regrasp_.node(ra).q, regrasp_.node(rb).q, box);
+  }
+  if (!walk) return false;
+  const int e = regrasp_.addEdge(ra, rb, walk->length(), "walk");
+  linkSeconds_.push_back(walkSeconds(settings_->motion_time, pathExtent(*walk)) +
+                         settings_->motion_time.regraspSeconds());
+  walkOfLink_.push_back(std::move(*walk));
+  components_.unite(ga, gb);
+  if (trace_) trace_->regrasp(e, ra, rb, q, a.grasp, b.grasp, walkOfLink_.back());
+  return true;
+}
+
+std::vector<GraspNode> MultiplexedRoadmaps::linkEveryGraspAt(const GraspNode& n) {
+  const Pose2 q = grasp_[static_cast<std::size_t>(n.grasp)].node(n.node).q;
+  const PrismPart box = objectPrismAt(*scene_, q);
+  std::vector<GraspNode> linked;
+  for (int g = 0; g < graspCount(); ++g) {
+    if (g == n.grasp) continue;
+    for (int m : nodesNear(g, q, 1e-9)) {
+      const GraspNode other{g, m};
+      if (angleDistance(grasp_[static_cast<std::size_t>(g)].node(m).q, q) > 1e-9) continue;
+      if (walkBetween(n, other) || linkRegrasp(n, other, q, box, true)) linked.push_back(other);
+    }
+  }
+  return linked;
+}
+
 std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind kind, int objectId,
                                                       const std::vector<int>& objectNeighbours) {
   std::vector<int> free;
   std::vector<GraspNode> added;
   for (int g = 0; g < graspCount(); ++g) {
     if (world_->collides(robotHolding_[static_cast<std::size_t>(g)], q)) continue;
-    Roadmap& r = grasp_[static_cast<std::size_t>(g)];
-    const int node = r.addNode(q, kind);
-    grids_[static_cast<std::size_t>(g)].insert(node, q.x, q.y);
-    global_[static_cast<std::size_t>(g)].push_back(components_.add());
-    globalNodes_.push_back({g, node});
-    const Pose2 robot = robotPoseForGrasp(*scene_, q, g);
-    const int rn = regrasp_.addNode(robot, kind);
-    regraspNode_[static_cast<std::size_t>(g)].push_back(rn);
-    regraspOwner_.push_back({g, node});
-    if (trace_) {
-      trace_->node({RoadmapRef::Kind::Grasp, g}, node, q, kind);
-      trace_->node({RoadmapRef::Kind::Regrasp, 0}, rn, robot, kind);
-    }
+    const int node = addGraspNode(g, q, kind);
     std::vector<int> preferred;
     auto& byObject = graspNodeOfObject_[static_cast<std::size_t>(g)];
     for (int o : objectNeighbours) {
@@ -170,28 +241,9 @@ std::vector<int> MultiplexedRoadmaps::addObjectConfig(const Pose2& q, NodeKind k
   // few checks; the walking roadmap's longer walks (the costliest queries) only join nodes not
   // yet connected some other way.
   const PrismPart box = objectPrismAt(*scene_, q);
-  const Assembly walker = walkingAssembly(*scene_);
-  for (std::size_t i = 0; i < added.size(); ++i) {
-    for (std::size_t j = i + 1; j < added.size(); ++j) {
-      const int ga = globalId(added[i]), gb = globalId(added[j]);
-      const int ra = regraspNode_[static_cast<std::size_t>(added[i].grasp)]
-                                 [static_cast<std::size_t>(added[i].node)];
-      const int rb = regraspNode_[static_cast<std::size_t>(added[j].grasp)]
-                                 [static_cast<std::size_t>(added[j].node)];
-      const Pose2 from = regrasp_.node(ra).q, to = regrasp_.node(rb).q;
-      std::optional<PlanarPath> walk = walkAround(q, added[i].grasp, added[j].grasp, box);
-      if (!walk) {
-        if (components_.find(ga) == components_.find(gb)) continue;
-        walk = walks_->query(from, to, box);
-      }
-      if (!walk) continue;
-      const int e = regrasp_.addEdge(ra, rb, walk->length(), "walk");
-      walkOfLink_.push_back(std::move(*walk));
-      components_.unite(ga, gb);
-      if (trace_)
-        trace_->regrasp(e, ra, rb, q, added[i].grasp, added[j].grasp, walkOfLink_.back());
-    }
-  }
+  for (std::size_t i = 0; i < added.size(); ++i)
+    for (std::size_t j = i + 1; j < added.size(); ++j)
+      linkRegrasp(added[i], added[j], q, box, false);
   return free;
 }
 
@@ -228,7 +280,8 @@ const PlanarPath* MultiplexedRoadmaps::walkBetween(const GraspNode& a, const Gra
 }
 
 std::optional<MultiplexedPath> MultiplexedRoadmaps::findPath() const {
-  // Dijkstra over all roadmaps at once, from every start node to the nearest goal node.
+  // Dijkstra over all roadmaps at once, from every start node to the nearest goal node, in
+  // seconds of robot motion.
   const std::size_t n = globalNodes_.size();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<int> previous(n, -1);
@@ -261,9 +314,11 @@ std::optional<MultiplexedPath> MultiplexedRoadmaps::findPath() const {
       }
     };
     const Roadmap& r = grasp_[static_cast<std::size_t>(node.grasp)];
+    const std::vector<double>& carry = carrySeconds_[static_cast<std::size_t>(node.grasp)];
     for (int e : r.incident(node.node)) {
       const RoadmapEdge& edge = r.edge(e);
-      relax(globalId({node.grasp, edge.a == node.node ? edge.b : edge.a}), edge.length);
+      relax(globalId({node.grasp, edge.a == node.node ? edge.b : edge.a}),
+            carry[static_cast<std::size_t>(e)]);
     }
     const int rn =
         regraspNode_[static_cast<std::size_t>(node.grasp)][static_cast<std::size_t>(node.node)];
@@ -271,7 +326,7 @@ std::optional<MultiplexedPath> MultiplexedRoadmaps::findPath() const {
       const RoadmapEdge& edge = regrasp_.edge(e);
       const int other = edge.a == rn ? edge.b : edge.a;
       relax(globalId(regraspOwner_[static_cast<std::size_t>(other)]),
-            edge.length + settings_->regrasp_cost);
+            linkSeconds_[static_cast<std::size_t>(e)]);
     }
   }
   if (reached < 0) return std::nullopt;

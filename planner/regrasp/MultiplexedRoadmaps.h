@@ -8,6 +8,7 @@
 #include "collision/MotionValidator.h"
 #include "geometry/PlanarPath.h"
 #include "regrasp/PlannerSettings.h"
+#include "regrasp/TransferConnect.h"
 #include "regrasp/WalkRoadmap.h"
 #include "roadmap/PlanarGrid.h"
 #include "roadmap/Roadmap.h"
@@ -29,7 +30,7 @@ struct GraspNode {
 /// manipulation edge (same grasp) or by a regrasp link (same box pose, another grasp).
 struct MultiplexedPath {
   std::vector<GraspNode> nodes;
-  double cost = 0.0;
+  double cost = 0.0;  ///< seconds of robot motion, without the fixed time of the first transfer
   int regrasps = 0;
 };
 
@@ -53,6 +54,16 @@ class MultiplexedRoadmaps {
   /// As addObjectConfig, and the new nodes join the start (or goal) set.
   void addStart(const Pose2& q, int objectId = -1);
   void addGoal(const Pose2& q, int objectId = -1);
+
+  /// Adds a transfer found outside the roadmap (TransferConnect) to grasp g's roadmap, from node
+  /// `from` to node `to` (at the chain's ends), its inner poses as new nodes. False if a link
+  /// failed its check.
+  bool addTransferChain(int g, int from, int to, const TransferConnect::Chain& chain);
+  /// Regrasp links from n to every other grasp's node at n's box pose, the walking roadmap
+  /// asked even where they are connected some other way; returns the nodes so linked.
+  std::vector<GraspNode> linkEveryGraspAt(const GraspNode& n);
+  /// Grasp g's nodes within `radius` (planar) of q, in id order.
+  std::vector<int> nodesNear(int g, const Pose2& q, double radius) const;
 
   /// True when some start node and some goal node are in one connected component.
   bool connected();
@@ -81,6 +92,12 @@ class MultiplexedRoadmaps {
 
  private:
   int globalId(const GraspNode& n) const;
+  /// A regrasp link between two grasp nodes at box pose q; the walking roadmap is asked only
+  /// when `always` or when they are not connected yet.
+  bool linkRegrasp(const GraspNode& a, const GraspNode& b, const Pose2& q, const PrismPart& box,
+                   bool always);
+  /// A node of grasp g's roadmap at q, with its regrasp roadmap node; no connections.
+  int addGraspNode(int g, const Pose2& q, NodeKind kind);
   /// A short walk round the box at q from one grasp to another, if it is free.
   std::optional<PlanarPath> walkAround(const Pose2& q, int from, int to,
                                        const PrismPart& box) const;
@@ -105,6 +122,8 @@ class MultiplexedRoadmaps {
   std::vector<GraspNode> regraspOwner_;              ///< regrasp node -> grasp node
   std::vector<std::vector<int>> graspNodeOfObject_;  ///< [grasp][object node] -> grasp node or -1
   std::vector<PlanarPath> walkOfLink_;               ///< regrasp edge -> walk from edge.a to edge.b
+  std::vector<double> linkSeconds_;                  ///< regrasp edge -> walk + grasp changes, s
+  std::vector<std::vector<double>> carrySeconds_;    ///< [grasp][edge] -> carrying time, s
   std::vector<std::vector<int>> global_;             ///< [grasp][node] -> global id
   std::vector<GraspNode> globalNodes_;
   mutable UnionFind components_;

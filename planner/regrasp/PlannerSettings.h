@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "plan/MotionTime.h"
 #include "regrasp/WalkRoadmap.h"
 
 namespace pivot {
@@ -38,8 +39,6 @@ struct RegraspSettings {
   // Manipulation roadmaps.
   int grasp_neighbors = 8;    ///< connection attempts per new grasp roadmap node
   double grasp_radius = 2.5;  ///< planar radius of those attempts, m
-  /// Added to a regrasp link's walking length in the search, m: let go only when needed.
-  double regrasp_cost = 10.0;
 
   // Diffusion.
   int diffusion_max_nodes = 4000;
@@ -47,6 +46,8 @@ struct RegraspSettings {
   double diffusion_domain = 1.0;  ///< dynamic-domain radius of a node whose extension failed, m
 
   WalkRoadmapSettings walk;
+  /// What the search weighs: seconds of robot motion, a regrasp its walk and grasp changes.
+  MotionTimeModel motion_time;
 };
 
 }  // namespace pivot

@@ -15,6 +15,11 @@ constexpr double kMinDiffusionStep = 0.1;
 constexpr double kMaxDiffusionStep = 2.0;
 constexpr int kMaxWalkFailures = 200;
 constexpr double kReachabilityShare = 0.1;
+// Dropping a regrasp: a transfer from one regrasp place to where the next transfer ends.
+constexpr int kImproveRounds = 3;
+constexpr int kConnectIterations = 150;
+constexpr double kConnectMargin = 2.0;  ///< m around the two places
+constexpr double kSamePlace = 0.05;     ///< nodes this close (planar, m) stand at one place
 
 }  // namespace
 
@@ -98,9 +103,68 @@ void RegraspPlanner::trySolve() {
   if (!roadmaps_->connected()) return;
   path_ = roadmaps_->findPath();
   if (!path_) return;
+  dropRegrasps();
   plan_.segments = extractSegments(*scene_, *roadmaps_, *path_);
   trace_.solution(path_->cost, path_->regrasps);
   finish(PlanStatus::Solved, "");
+}
+
+void RegraspPlanner::dropRegrasps() {
+  // Each regrasp costs a walk and two grasp changes. Where the robot lets go only to hold the
+  // box from another side further on, it can often keep its grasp and turn round with the box
+  // instead, a move the roadmaps seldom hold: look for it directly, and let the search decide.
+  for (int round = 0; round < kImproveRounds && path_->regrasps > 0; ++round) {
+    struct Run {
+      int grasp, first, last;
+    };
+    std::vector<Run> runs;
+    for (const GraspNode& n : path_->nodes) {
+      if (runs.empty() || runs.back().grasp != n.grasp)
+        runs.push_back({n.grasp, n.node, n.node});
+      else
+        runs.back().last = n.node;
+    }
+    bool added = false;
+    const auto stopped = [this] {
+      return elapsed() > settings_.time_limit_s ||
+             (cancel_ && cancel_->load(std::memory_order_relaxed));
+    };
+    // Connects grasp node (g, from) to g's nodes at `where`; returns the nodes reached.
+    const auto connectTo = [&](int g, int from, const Pose2& where) {
+      const Roadmap& held = roadmaps_->graspRoadmap(g);
+      const TransferConnect connect(*scene_, *validator_, steering_, g);
+      std::vector<int> reached;
+      for (int target : roadmaps_->nodesNear(g, where, kSamePlace)) {
+        if (target == from || stopped()) continue;
+        const auto chain = connect.connect(held.node(from).q, held.node(target).q, rng_,
+                                           kConnectIterations, kConnectMargin);
+        if (chain && roadmaps_->addTransferChain(g, from, target, *chain))
+          reached.push_back(target);
+      }
+      added = added || !reached.empty();
+      return reached;
+    };
+    const auto placeOf = [&](const Run& run) {
+      return roadmaps_->graspRoadmap(run.grasp).node(run.last).q;
+    };
+    for (std::size_t j = 0; j + 1 < runs.size(); ++j) {
+      // Keep run j's grasp up to where a later run l ends; there the robot may hold the box
+      // turned round, so it takes hold again from another side and goes on to where run l + 1
+      // ends.
+      const int g = runs[j].grasp;
+      for (std::size_t l = j + 1; l < runs.size(); ++l) {
+        for (int y : connectTo(g, runs[j].first, placeOf(runs[l]))) {
+          if (l + 1 >= runs.size()) continue;
+          for (const GraspNode& other : roadmaps_->linkEveryGraspAt({g, y}))
+            connectTo(other.grasp, other.node, placeOf(runs[l + 1]));
+        }
+      }
+    }
+    if (!added) return;
+    std::optional<MultiplexedPath> better = roadmaps_->findPath();
+    if (!better || better->cost >= path_->cost - 1e-9) return;
+    path_ = std::move(better);
+  }
 }
 
 bool RegraspPlanner::seedPending() {

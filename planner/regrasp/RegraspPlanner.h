@@ -70,6 +70,7 @@ class RegraspPlanner {
   bool seedPending();
   bool diffuse();
   void trySolve();
+  void dropRegrasps();
   void finish(PlanStatus status, const std::string& message);
   double elapsed() const;
 

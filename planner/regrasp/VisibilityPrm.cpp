@@ -158,15 +158,27 @@ bool VisibilityPrm::crossPassage(const Pose2& sample, bool asDiffusion) {
       const Pose2 ahead = compose(q, {d, 0.0, 0.0});
       PlanarPath in, out;
       if (!sees(back, q, &in) || !sees(q, ahead, &out)) continue;
-      const int a = addNode(back, asDiffusion ? NodeKind::Diffusion : NodeKind::Guard);
-      const int m = addNode(q, asDiffusion ? NodeKind::Diffusion : NodeKind::Connector);
-      const int b = addNode(ahead, asDiffusion ? NodeKind::Diffusion : NodeKind::Guard);
-      addEdge(a, m, in);
-      addEdge(m, b, out);
+      addCrossing(back, q, ahead, in, out, asDiffusion);
+      // The box turned round stands where it stood, but the robot holds it from the other
+      // side: a crossing each way lets the search choose the side without a U-turn.
+      const auto turned = [](const Pose2& p) {
+        return Pose2{p.x, p.y, wrapAngle(p.yaw + std::numbers::pi)};
+      };
+      if (sees(turned(back), turned(q), &in) && sees(turned(q), turned(ahead), &out))
+        addCrossing(turned(back), turned(q), turned(ahead), in, out, asDiffusion);
       return true;
     }
   }
   return false;
+}
+
+void VisibilityPrm::addCrossing(const Pose2& back, const Pose2& q, const Pose2& ahead,
+                                const PlanarPath& in, const PlanarPath& out, bool asDiffusion) {
+  const int a = addNode(back, asDiffusion ? NodeKind::Diffusion : NodeKind::Guard);
+  const int m = addNode(q, asDiffusion ? NodeKind::Diffusion : NodeKind::Connector);
+  const int b = addNode(ahead, asDiffusion ? NodeKind::Diffusion : NodeKind::Guard);
+  addEdge(a, m, in);
+  addEdge(m, b, out);
 }
 
 bool VisibilityPrm::samplePassage(Rng& rng) {

@@ -23,7 +23,8 @@ namespace pivot {
 /// of the stretches where the robot is free become critical nodes, the candidate regrasp places.
 /// A sample from the narrow-passage sampler is first tried as a passage crossing: it and two
 /// poses just outside the passage along its heading go in with the two straight edges between
-/// them (the outer two as guards), since only such aligned triples get a box through a slot.
+/// them (the outer two as guards), since only such aligned triples get a box through a slot;
+/// and the same triple with the box turned round, so that either face can lead.
 class VisibilityPrm {
  public:
   VisibilityPrm(const Scene& scene, const CollisionWorld& world, const MotionValidator& validator,
@@ -55,6 +56,8 @@ class VisibilityPrm {
   bool sees(const Pose2& from, const Pose2& to, PlanarPath* path) const;
   /// `asDiffusion`: the nodes are diffusion nodes, not guards and a connector.
   bool crossPassage(const Pose2& sample, bool asDiffusion);
+  void addCrossing(const Pose2& back, const Pose2& q, const Pose2& ahead, const PlanarPath& in,
+                   const PlanarPath& out, bool asDiffusion);
   Pose2 centred(const Pose2& q) const;
   void findGaps();
   void addCriticalNodes(int a, int b, const PlanarPath& path);

@@ -176,7 +176,7 @@ std::string describeEvent(const TraceEvent& e) {
              std::to_string(e.from_grasp) + " to grasp " + std::to_string(e.to_grasp) +
              " around the box at " + pose(e.q) + ", length " + fixed(e.length);
     case TraceEvent::Type::Solution:
-      return "solution found: length " + fixed(e.length) + ", " + std::to_string(e.regrasps) +
+      return "solution found: cost " + fixed(e.length) + " s, " + std::to_string(e.regrasps) +
              (e.regrasps == 1 ? " regrasp" : " regrasps");
     case TraceEvent::Type::Optimize:
       return "optimization: " + e.text + "; length now " + fixed(e.length);

@@ -18,6 +18,7 @@
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
 #include "optimize/PlanningRun.h"
+#include "plan/MotionTime.h"
 #include "plan/PlanJson.h"
 #include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
@@ -321,6 +322,9 @@ TEST_P(PlannedMotion, PassesEveryCheckRecomputedFromItsFrames) {
     SCOPED_TRACE(what);
     check(gen);
   }
+  // The planner weighs plans by the time their motion takes: its estimate holds within 10 %.
+  const double duration = gen.result.motion.frames.back().t;
+  EXPECT_NEAR(planMotionSeconds(gen.plan), duration, 0.1 * duration);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seed1, PlannedMotion,

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "plan/MotionTime.h"
+
 namespace {
 
 using pivot::PathPiece;
@@ -215,3 +217,20 @@ TEST(PlanarPathTest, ArcLengthIsThePathParameter) {
 }
 
 }  // namespace
+
+namespace pivot {
+namespace {
+
+TEST(PathExtent, CountsDistanceAndEveryTurnPositive) {
+  PlanarPath path({0.0, 0.0, 0.0}, 0.5);
+  path.append({PathPiece::Kind::Left, std::numbers::pi / 4, true, {}});      // a quarter turn
+  path.append({PathPiece::Kind::Straight, 1.0, false, {}});                  // backwards
+  path.append({PathPiece::Kind::Right, std::numbers::pi / 8, false, {}});    // an eighth
+  path.append({PathPiece::Kind::Linear, 0.8, true, Pose2{0.3, 0.4, -0.5}});  // sideways, turning
+  const PathExtent e = pathExtent(path);
+  EXPECT_NEAR(e.distance, std::numbers::pi / 4 + 1.0 + std::numbers::pi / 8 + 0.5, 1e-12);
+  EXPECT_NEAR(e.turning, std::numbers::pi / 2 + std::numbers::pi / 4 + 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace pivot

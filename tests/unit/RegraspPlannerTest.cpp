@@ -75,19 +75,20 @@ TEST_P(ReferenceScenes, SolvedPlansAreValidAndRegraspWhereNeeded) {
 }
 
 // The mesh twins (the same walls as one OBJ each, as one room OBJ with a floor slab, and as
-// OBJs authored in a turned frame) plan like the box scenes: the regrasp ranges are those of
-// the box scenes over 50 seeds (docs/benchmarks.md).
+// OBJs authored in a turned frame) plan like the box scenes. Seeds 1 to 3 take the regrasps
+// the scenes need and no more: none in the open room, one per passage (docs/benchmarks.md has
+// the figures over 50 seeds).
 INSTANTIATE_TEST_SUITE_P(
     Seeds, ReferenceScenes,
     ::testing::Combine(::testing::Values(SceneCase{"open_room", 0, 0},
-                                         SceneCase{"one_passage", 1, 2},
-                                         SceneCase{"one_passage_walls", 1, 2, "one_passage"},
-                                         SceneCase{"one_passage_room", 1, 2, "one_passage"},
-                                         SceneCase{"one_passage_turned", 1, 2, "one_passage"},
-                                         SceneCase{"two_passages", 2, 4},
-                                         SceneCase{"two_passages_walls", 2, 4, "two_passages"},
-                                         SceneCase{"two_passages_room", 2, 4, "two_passages"},
-                                         SceneCase{"two_passages_turned", 2, 4, "two_passages"}),
+                                         SceneCase{"one_passage", 1, 1},
+                                         SceneCase{"one_passage_walls", 1, 1, "one_passage"},
+                                         SceneCase{"one_passage_room", 1, 1, "one_passage"},
+                                         SceneCase{"one_passage_turned", 1, 1, "one_passage"},
+                                         SceneCase{"two_passages", 2, 2},
+                                         SceneCase{"two_passages_walls", 2, 2, "two_passages"},
+                                         SceneCase{"two_passages_room", 2, 2, "two_passages"},
+                                         SceneCase{"two_passages_turned", 2, 2, "two_passages"}),
                        ::testing::Values(1, 2, 3)),
     [](const auto& info) {
       return std::string(std::get<0>(info.param).scene) + "_seed" +
@@ -169,12 +170,16 @@ TEST(RegraspPlanner, VisibilityPrmCrossesEverySlot) {
   VisibilityPrm prm(scene, world, validator, steering, settings, nullptr);
   Rng rng(99);
   for (int i = 0; i < 40; ++i) prm.step(rng);
+  // Each way round: the box is the same either way, but the robot holds the other face.
   for (const Pose2 slot : {Pose2{3.5, 1.5, 0.0}, Pose2{9.0, 2.5, 0.0}}) {
-    bool crossed = false;
-    for (const RoadmapNode& n : prm.roadmap().nodes())
-      crossed = crossed || (std::abs(n.q.x - slot.x) < 0.1 && std::abs(n.q.y - slot.y) < 0.03 &&
-                            std::abs(std::sin(n.q.yaw)) < 0.05);
-    EXPECT_TRUE(crossed) << "no crossing at (" << slot.x << ", " << slot.y << ")";
+    for (const double facing : {1.0, -1.0}) {
+      bool crossed = false;
+      for (const RoadmapNode& n : prm.roadmap().nodes())
+        crossed = crossed || (std::abs(n.q.x - slot.x) < 0.1 && std::abs(n.q.y - slot.y) < 0.03 &&
+                              facing * std::cos(n.q.yaw) > 0.99);
+      EXPECT_TRUE(crossed) << "no crossing at (" << slot.x << ", " << slot.y << ") facing "
+                           << (facing > 0 ? "east" : "west");
+    }
   }
 }
 

@@ -26,7 +26,9 @@ PlanarPath walkAround() {
   PlanarPath w({2.52, 1.5, 0.0}, 0.3);
   w.append({PathPiece::Kind::Left, 1.0, true, {}});
   const Pose2 arcEnd = w.end(), to{3.1, 2.08, -1.5707963};
-  w.append({PathPiece::Kind::Linear, 2.1, true,
+  w.append({PathPiece::Kind::Linear,
+            2.1,
+            true,
             {to.x - arcEnd.x, to.y - arcEnd.y, to.yaw - arcEnd.yaw}});
   return w;
 }
@@ -357,10 +359,10 @@ TEST(TraceTest, DescribeEventInWords) {
   EXPECT_EQ(describeEvent(ev[18]),
             "regrasp link 0 between regrasp nodes 0 and 1: walk from grasp 0 to grasp 1 around "
             "the box at (3.10, 1.50, 0.00), length 3.10");
-  EXPECT_EQ(describeEvent(ev[22]), "solution found: length 12.50, 1 regrasp");
+  EXPECT_EQ(describeEvent(ev[22]), "solution found: cost 12.50 s, 1 regrasp");
   TraceEvent two = ev[22];
   two.regrasps = 2;
-  EXPECT_EQ(describeEvent(two), "solution found: length 12.50, 2 regrasps");
+  EXPECT_EQ(describeEvent(two), "solution found: cost 12.50 s, 2 regrasps");
   EXPECT_EQ(describeEvent(ev[24]),
             "optimization: shortcut between nodes 3 and 7 \"direct\"; length now 11.25");
 }
