@@ -13,6 +13,7 @@
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
 #include "collision/Assembly.h"
+#include "plan/MotionTime.h"
 #include "render/Palette.h"
 #include "render/RoadmapGeometry.h"
 #include "scene/SceneJson.h"
@@ -185,9 +186,12 @@ void GuiApp::takePlannerResult() {
             : "cancelled after " + std::to_string(state_.events.size()) + " trace events";
   } else if (r->plan.status == PlanStatus::Solved) {
     state_.plan = std::move(r->plan);
-    state_.planMessage = "solved with " + std::to_string(state_.plan->regrasps()) +
-                         " regrasps in " +
-                         std::to_string(state_.plan->planning_time_s).substr(0, 4) + " s";
+    char buf[128];
+    const int regrasps = state_.plan->regrasps();
+    std::snprintf(buf, sizeof buf, "solved with %d regrasp%s in %.2f s, about %.0f s of motion",
+                  regrasps, regrasps == 1 ? "" : "s", state_.plan->planning_time_s,
+                  planMotionSeconds(*state_.plan));
+    state_.planMessage = buf;
   } else {
     state_.planMessage = std::string(statusName(r->plan.status)) + ": " + r->plan.message;
     state_.plan.reset();
