@@ -6,9 +6,9 @@
 namespace pivot {
 
 /// How long the robot takes to carry out a plan, as the whole-body motion generator makes it:
-/// straight-line fits of its segment durations over the reference scenes' motions (docs/planner.md,
-/// "Motion time"). The search weighs regrasps by it, the optimizer keeps what it shortens, and
-/// plans report it (stats `motion_time_s`). A test holds the fit to the generator.
+/// straight-line fits of its segment durations over the reference scenes' motions
+/// (docs/planner.md, "Motion time"). The search weighs transfers and regrasps by it, and plans
+/// report it (stats `motion_time_s`). A test holds the fit to the generator.
 struct MotionTimeModel {
   /// Carrying: pivots and the steps that follow the box, per metre and per radian of the
   /// supporting edge, and each transfer's grasp, tilt, set-down and release.

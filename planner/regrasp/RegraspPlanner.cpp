@@ -15,7 +15,7 @@ constexpr double kMinDiffusionStep = 0.1;
 constexpr double kMaxDiffusionStep = 2.0;
 constexpr int kMaxWalkFailures = 200;
 constexpr double kReachabilityShare = 0.1;
-// Dropping a regrasp: a transfer from one regrasp place to where the next transfer ends.
+// Dropping regrasps: transfers with one grasp from a regrasp place to where a later one ends.
 constexpr int kImproveRounds = 3;
 constexpr int kConnectIterations = 150;
 constexpr double kConnectMargin = 2.0;  ///< m around the two places
