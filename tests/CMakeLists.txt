@@ -73,6 +73,10 @@ if(PIVOT_SANITIZE)
   # A library the window loads and unloads before exit leaves strings LeakSanitizer can only
   # report as "<unknown module>" (none of our frames): leaks are not checked for this one test.
   set_tests_properties(gui_window_smoke_under_xvfb PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+  # At this test's exit LeakSanitizer's own tracer dies (SIGSEGV reading the main thread's
+  # dynamic TLS, whose recorded bounds are garbage) before it checks anything; with leak checks
+  # off, ASan and UBSan pass it. docs/reliability.md has the record.
+  set_tests_properties(gui_cancel_crowded_scene PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 endif()
 
 # Our implementations checked against well-known reference implementations.

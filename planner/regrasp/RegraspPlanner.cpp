@@ -344,6 +344,11 @@ Plan RegraspPlanner::plan() const {
   stats["object_nodes"] = prm_->roadmap().nodeCount();
   stats["object_edges"] = prm_->roadmap().edgeCount();
   stats["critical_nodes"] = prm_->criticalNodes().size();
+  // Why the visibility phase ended; the paper's rule, or our cap, or it never ran to its end.
+  const char* reason = prm_->stopReason();
+  stats["visibility_end"] = settings_.method == PlannerMethod::DiffusionOnly ? "skipped"
+                            : reason                                         ? reason
+                                                                             : "unfinished";
   stats["diffusion_nodes"] = diffusionNodes_;
   Json grasps = Json::array();
   for (int g = 0; g < roadmaps_->graspCount(); ++g)

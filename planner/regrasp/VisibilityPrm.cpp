@@ -105,6 +105,12 @@ void VisibilityPrm::addCriticalNodes(int a, int b, const PlanarPath& path) {
   }
 }
 
+const char* VisibilityPrm::stopReason() const {
+  if (failures_ >= settings_->visibility_stop) return "rule";
+  if (roadmap_.nodeCount() >= settings_->visibility_max_nodes) return "node cap";
+  return nullptr;
+}
+
 bool VisibilityPrm::finished() const {
   return failures_ >= settings_->visibility_stop ||
          roadmap_.nodeCount() >= settings_->visibility_max_nodes;

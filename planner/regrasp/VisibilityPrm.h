@@ -39,6 +39,9 @@ class VisibilityPrm {
   /// settings.visibility_stop samples in a row, or the node cap).
   bool step(Rng& rng);
   bool finished() const;
+  /// Why step() stopped: "rule" (no new guard in visibility_stop samples), "node cap", or
+  /// nullptr while neither holds.
+  const char* stopReason() const;
   /// One attempt at a passage crossing (see above), outside the visibility stop rule, its nodes
   /// marked as diffusion nodes; the diffusion phase keeps making them. True when one went in.
   bool samplePassage(Rng& rng);

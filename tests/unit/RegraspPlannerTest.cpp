@@ -183,6 +183,31 @@ TEST(RegraspPlanner, VisibilityPrmCrossesEverySlot) {
   }
 }
 
+TEST(RegraspPlanner, VisibilityPhaseSaysWhyItEnded) {
+  const Scene scene = loadScene(test::sourceFile("scenes/two_passages.json"));
+  const CollisionWorld world(scene);
+  const MotionValidator validator(world);
+  const ReedsSheppSteering steering(scene.planner.turning_radius);
+  const auto end = [&](int stop, int cap) {
+    RegraspSettings settings;
+    settings.visibility_stop = stop;
+    settings.visibility_max_nodes = cap;
+    VisibilityPrm prm(scene, world, validator, steering, settings, nullptr);
+    Rng rng(5);
+    EXPECT_EQ(prm.stopReason(), nullptr);
+    for (int i = 0; i < 100000 && prm.step(rng);) ++i;
+    return std::string(prm.stopReason() ? prm.stopReason() : "none");
+  };
+  EXPECT_EQ(end(1000000, 60), "node cap");
+  EXPECT_EQ(end(3, 1000000), "rule");
+  // The plan's statistics carry it.
+  const Outcome out = plan("open_room", 1);
+  const std::string reason = out.plan.stats["visibility_end"].get<std::string>();
+  EXPECT_TRUE(reason == "rule" || reason == "node cap") << reason;
+  EXPECT_EQ(plan("open_room", 1, PlannerMethod::DiffusionOnly).plan.stats["visibility_end"],
+            "skipped");
+}
+
 TEST(RegraspPlanner, OptimizationOnlyShortensAndStaysValid) {
   const Outcome out = plan("two_passages", 3);
   ASSERT_EQ(out.plan.status, PlanStatus::Solved);
