@@ -17,7 +17,6 @@
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
 #include "optimize/PlanningRun.h"
-#include "plan/MotionTime.h"
 #include "plan/PlanValidator.h"
 #include "scene/AtomicFile.h"
 #include "scene/JsonReader.h"
@@ -88,7 +87,7 @@ RunResult runOne(const Scene& scene, const RegraspSettings& base, std::uint64_t 
     r.valid = report.valid();
     r.regrasps = run.plan.regrasps();
     r.length_m = report.object_path_m + report.walk_m;
-    r.motion_s = planMotionSeconds(run.plan, settings.motion_time);
+    r.motion_s = run.plan.stats.value("motion_time_s", 0.0);
   }
   return r;
 }

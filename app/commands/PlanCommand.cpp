@@ -9,7 +9,6 @@
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
 #include "optimize/PlanningRun.h"
-#include "plan/MotionTime.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
 #include "scene/AtomicFile.h"
@@ -104,7 +103,7 @@ int runPlan(const PlanArgs& args) {
                 "%s: solved with %d regrasps in %.2f s: box path %.2f m, walk %.2f m, about %.0f s "
                 "of motion (%s)",
                 scene.name.c_str(), plan.regrasps(), seconds, report.object_path_m, report.walk_m,
-                planMotionSeconds(plan, settings.motion_time), out.c_str());
+                plan.stats.value("motion_time_s", 0.0), out.c_str());
   std::cout << buf << "\n";
   return kOk;
 }

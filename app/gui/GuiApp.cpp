@@ -13,7 +13,6 @@
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
 #include "collision/Assembly.h"
-#include "plan/MotionTime.h"
 #include "render/Palette.h"
 #include "render/RoadmapGeometry.h"
 #include "scene/SceneJson.h"
@@ -190,7 +189,7 @@ void GuiApp::takePlannerResult() {
     const int regrasps = state_.plan->regrasps();
     std::snprintf(buf, sizeof buf, "solved with %d regrasp%s in %.2f s, about %.0f s of motion",
                   regrasps, regrasps == 1 ? "" : "s", state_.plan->planning_time_s,
-                  planMotionSeconds(*state_.plan));
+                  state_.plan->stats.value("motion_time_s", 0.0));
     state_.planMessage = buf;
   } else {
     state_.planMessage = std::string(statusName(r->plan.status)) + ": " + r->plan.message;

@@ -77,6 +77,12 @@ Assembly transferAssembly(const Scene& scene, int grasp) {
   return makeAssembly({boxPart(scene), holdingPart(scene, grasp), hands[0], hands[1]});
 }
 
+Assembly transferAssemblyInEdgeFrame(const Scene& scene, int grasp) {
+  return reanchored(
+      transferAssembly(scene, grasp),
+      compose(scene.grasps[static_cast<std::size_t>(grasp)], edgeInRobotFrame(scene.robot)));
+}
+
 Assembly holdingRobotAssembly(const Scene& scene, int grasp) {
   const std::array<PrismPart, 2> hands = handParts(scene, grasp);
   return makeAssembly({holdingPart(scene, grasp), hands[0], hands[1]});

@@ -31,6 +31,8 @@ Assembly reanchored(const Assembly& a, const Pose2& newOrigin);
 Assembly objectAssembly(const Scene& scene);
 /// Robot (stretched by its arms) and box moving as one solid for `grasp`, in the object frame.
 Assembly transferAssembly(const Scene& scene, int grasp);
+/// transferAssembly seen from the grasp's supporting edge, the frame transfers steer.
+Assembly transferAssemblyInEdgeFrame(const Scene& scene, int grasp);
 /// Only the robot's holding volume (no box) for `grasp`, in the object frame.
 Assembly holdingRobotAssembly(const Scene& scene, int grasp);
 /// The robot walking alone, in the robot frame.

@@ -67,9 +67,7 @@ class Optimizer {
   bool tryTransfer(PlanSegment& seg, std::size_t i, std::size_t j, const std::vector<double>& c) {
     const PlanarPath path = rs_.path(*seg.samples[i].edge, *seg.samples[j].edge);
     if (path.length() >= (c[j] - c[i]) - 1e-6) return false;
-    const Pose2 edgeInObject =
-        compose(scene_.grasps[static_cast<std::size_t>(seg.grasp)], edgeInRobotFrame(scene_.robot));
-    const Assembly held = reanchored(transferAssembly(scene_, seg.grasp), edgeInObject);
+    const Assembly held = transferAssemblyInEdgeFrame(scene_, seg.grasp);
     if (!validator_.validate(held, path)) return false;
     PlanSegment replacement = sampleTransfer(scene_, seg.grasp, path);
     // Keep the exact end samples, so segments still chain bit for bit.

@@ -25,9 +25,7 @@ MultiplexedRoadmaps::MultiplexedRoadmaps(const Scene& scene, const CollisionWorl
       trace_(trace) {
   const int n = static_cast<int>(scene.grasps.size());
   for (int g = 0; g < n; ++g) {
-    const Pose2 edgeInObject =
-        compose(scene.grasps[static_cast<std::size_t>(g)], edgeInRobotFrame(scene.robot));
-    heldInEdgeFrame_.push_back(reanchored(transferAssembly(scene, g), edgeInObject));
+    heldInEdgeFrame_.push_back(transferAssemblyInEdgeFrame(scene, g));
     robotHolding_.push_back(holdingRobotAssembly(scene, g));
   }
   grasp_.resize(static_cast<std::size_t>(n));

@@ -19,9 +19,7 @@ TransferConnect::TransferConnect(const Scene& scene, const MotionValidator& vali
       validator_(&validator),
       steering_(&steering),
       grasp_(grasp),
-      held_(reanchored(
-          transferAssembly(scene, grasp),
-          compose(scene.grasps[static_cast<std::size_t>(grasp)], edgeInRobotFrame(scene.robot)))) {}
+      held_(transferAssemblyInEdgeFrame(scene, grasp)) {}
 
 int TransferConnect::extend(Tree& tree, const Pose2& target, double step, bool* reached) const {
   *reached = false;

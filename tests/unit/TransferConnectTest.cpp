@@ -24,9 +24,7 @@ struct Room {
 // Each link of the chain is free for robot + arms + box along the curve it was steered on.
 void expectFreeChain(const Room& s, int grasp, const TransferConnect::Chain& chain) {
   ASSERT_EQ(chain.forward.size() + 1, chain.boxes.size());
-  const Assembly held = reanchored(
-      transferAssembly(s.scene, grasp),
-      compose(s.scene.grasps[static_cast<std::size_t>(grasp)], edgeInRobotFrame(s.scene.robot)));
+  const Assembly held = transferAssemblyInEdgeFrame(s.scene, grasp);
   for (std::size_t i = 0; i + 1 < chain.boxes.size(); ++i) {
     const Pose2 a = edgePoseForGrasp(s.scene, chain.boxes[i], grasp);
     const Pose2 b = edgePoseForGrasp(s.scene, chain.boxes[i + 1], grasp);
@@ -54,8 +52,7 @@ TEST(TransferConnect, GoesRoundAPillarInTheWay) {
   const Room s("open_room");
   const int grasp = 0;
   const Pose2 from{1.5, 2.5, 0.0}, to{4.6, 2.5, 0.0};
-  const Assembly held = reanchored(transferAssembly(s.scene, grasp),
-                                   compose(s.scene.grasps[grasp], edgeInRobotFrame(s.scene.robot)));
+  const Assembly held = transferAssemblyInEdgeFrame(s.scene, grasp);
   ASSERT_FALSE(s.validator.validate(held, s.steering.path(edgePoseForGrasp(s.scene, from, grasp),
                                                           edgePoseForGrasp(s.scene, to, grasp))));
   const TransferConnect connect(s.scene, s.validator, s.steering, grasp);
