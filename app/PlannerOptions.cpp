@@ -1,16 +1,50 @@
 #include "PlannerOptions.h"
 
 #include <cstdint>
+#include <iostream>
 #include <limits>
 
 #include "OptionChecks.h"
 
 namespace pivot::app {
 
-PlannerMethod parseMethod(const std::string& name) {
-  if (name == "diffusion-only") return PlannerMethod::DiffusionOnly;
-  if (name == "prm-only") return PlannerMethod::PrmOnly;
-  return PlannerMethod::Full;
+namespace {
+
+std::string methodNames() {
+  std::string names;
+  for (const MethodInfo& m : plannerMethods())
+    names += (names.empty() ? "" : ", ") + std::string(m.name);
+  return names;
+}
+
+std::string additionNames() {
+  std::string names;
+  for (const AdditionInfo& a : plannerAdditions())
+    names += (names.empty() ? "" : ", ") + std::string(a.name);
+  return names;
+}
+
+void printPlanners(std::ostream& out) {
+  out << "methods (--planner NAME):\n";
+  for (const MethodInfo& m : plannerMethods())
+    out << "  " << m.name << ": " << m.description << "\n";
+  out << "additions of full to the paper's method (--without NAME,...):\n";
+  for (const AdditionInfo& a : plannerAdditions())
+    out << "  " << a.name << ": " << a.description << "\n";
+}
+
+}  // namespace
+
+std::bitset<kAdditionCount> parseWithout(const std::vector<std::string>& names) {
+  std::bitset<kAdditionCount> without;
+  for (const std::string& name : names) {
+    const auto a = findAddition(name);
+    if (!a)
+      throw CLI::ValidationError("--without", "unknown addition '" + name.substr(0, 40) +
+                                                  "'; the additions are " + additionNames());
+    without.set(static_cast<std::size_t>(*a));
+  }
+  return without;
 }
 
 void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
@@ -21,24 +55,50 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
                  "seconds (default: the scene's planner.time_limit_s)")
       ->check(positiveUpTo(86400.0));
   app.add_option("--planner", method,
-                 "full: visibility PRM, multiplexing, diffusion; diffusion-only: no visibility "
-                 "preprocessing; prm-only: no diffusion")
-      ->check(CLI::IsMember({"full", "diffusion-only", "prm-only"}))
+                 "planning method: " + methodNames() + "; 'list' describes them and the additions")
+      ->each([](const std::string& name) {
+        if (name != "list") return;
+        printPlanners(std::cout);
+        throw CLI::Success();
+      })
+      ->check(CLI::Validator(
+          [](std::string& name) -> std::string {
+            if (name == "list" || findMethod(name)) return "";
+            return "unknown planner '" + name.substr(0, 40) + "'; the planners are " +
+                   methodNames() + " (--planner list describes them)";
+          },
+          "METHOD"))
       ->capture_default_str();
+  app.add_option("--without", without,
+                 "turn off additions of the full method, comma separated: " + additionNames())
+      ->delimiter(',')
+      ->check(CLI::Validator(
+          [](std::string& name) -> std::string {
+            if (findAddition(name)) return "";
+            return "unknown addition '" + name.substr(0, 40) + "'; the additions are " +
+                   additionNames();
+          },
+          "ADDITION"));
   app.add_flag("--no-optimize", no_optimize, "skip path optimization");
   app.add_option(
          "--visibility-stop", visibility_stop,
          "the visibility PRM stops after this many samples in a row add no guard (default 200)")
       ->check(integerIn(1, 1000000000));
+  app.add_option("--visibility-cap", visibility_cap,
+                 "the visibility PRM also stops at this many guards and connectors (default " +
+                     std::to_string(RegraspSettings{}.visibility_max_nodes) + ")")
+      ->check(integerIn(1, 1000000000));
 }
 
 RegraspSettings PlannerOptions::settingsFor(const Scene& scene) const {
   RegraspSettings s;
-  s.method = parseMethod(method);
+  s.method = findMethod(method).value_or(PlannerMethod::Full);
+  s.without = parseWithout(without);
   s.seed = seed.value_or(scene.planner.seed);
   s.time_limit_s = time_limit_s.value_or(scene.planner.time_limit_s);
   s.optimize = !no_optimize;
   if (visibility_stop) s.visibility_stop = *visibility_stop;
+  if (visibility_cap) s.visibility_max_nodes = *visibility_cap;
   return s;
 }
 

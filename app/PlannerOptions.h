@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -15,16 +16,21 @@ namespace pivot::app {
 struct PlannerOptions {
   std::optional<std::uint64_t> seed;
   std::optional<double> time_limit_s;
-  std::string method = "full";
+  std::string method = "full";  ///< checked against plannerMethods() when parsed
+  std::vector<std::string> without;
   bool no_optimize = false;
   std::optional<int> visibility_stop;
+  std::optional<int> visibility_cap;
 
-  /// Adds --planner, --time-limit, --no-optimize, --visibility-stop (and --seed when asked).
+  /// Adds --planner, --without, --time-limit, --no-optimize, --visibility-stop,
+  /// --visibility-cap (and --seed when asked).
   void addTo(CLI::App& app, bool withSeed);
   /// The settings for `scene`: scene values, overridden by the options given.
   RegraspSettings settingsFor(const Scene& scene) const;
 };
 
-PlannerMethod parseMethod(const std::string& name);
+/// The additions named (as `--without` takes them); throws CLI::ValidationError on an unknown
+/// name.
+std::bitset<kAdditionCount> parseWithout(const std::vector<std::string>& names);
 
 }  // namespace pivot::app

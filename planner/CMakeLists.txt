@@ -25,6 +25,7 @@ add_library(pivot_planner
   plan/PlanValidator.cpp
   plan/PlanPlayback.cpp
   plan/MotionTime.cpp
+  regrasp/PlannerSettings.cpp
   regrasp/ConfigurationSampler.cpp
   regrasp/WalkRoadmap.cpp
   regrasp/PassageGaps.cpp

@@ -19,6 +19,8 @@ add_executable(pivot_unit_tests
   unit/MotionValidatorTest.cpp
   unit/PlanValidatorTest.cpp
   unit/RegraspPlannerTest.cpp
+  unit/PlannerAdditionsTest.cpp
+  unit/PlanOptimizerTest.cpp
   unit/TransferConnectTest.cpp
   unit/RoadmapTest.cpp
   unit/TraceTest.cpp

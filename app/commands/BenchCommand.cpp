@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bitset>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -31,7 +32,15 @@ struct BenchArgs {
   int threads = 1;
   std::string json;
   std::string omplLog;
+  bool ablation = false;
   PlannerOptions planner;
+};
+
+/// One way of running the planner: the method asked for, or in an ablation the full method
+/// without one addition.
+struct Variant {
+  std::string name;
+  std::bitset<kAdditionCount> without;
 };
 
 struct RunResult {
@@ -44,11 +53,13 @@ struct RunResult {
   double motion_s = 0.0;  // estimated seconds of robot motion
   int object_nodes = 0, grasp_nodes = 0, grasp_edges = 0, regrasp_links = 0, walk_nodes = 0;
   std::uint64_t collision_queries = 0;
+  std::string visibility_end;
   std::string message;
 };
 
 struct SceneBench {
   std::string name;
+  std::string variant;
   std::vector<RunResult> runs;
   double wall_s = 0.0;
 };
@@ -80,6 +91,7 @@ RunResult runOne(const Scene& scene, const RegraspSettings& base, std::uint64_t 
   }
   r.regrasp_links = s.value("regrasp_links", 0);
   r.walk_nodes = s.value("walk_nodes", 0);
+  r.visibility_end = s.value("visibility_end", "");
   r.collision_queries = s.value("collision_queries", std::uint64_t{0}) +
                         s.value("distance_queries", std::uint64_t{0});
   if (r.status == PlanStatus::Solved) {
@@ -94,8 +106,9 @@ RunResult runOne(const Scene& scene, const RegraspSettings& base, std::uint64_t 
 
 Json summaryJson(const SceneBench& b) {
   std::vector<double> times, regrasps, lengths, motions, nodes, queries;
-  int solved = 0, invalid = 0;
+  int solved = 0, invalid = 0, byRule = 0;
   for (const RunResult& r : b.runs) {
+    byRule += r.visibility_end == "rule" ? 1 : 0;
     times.push_back(r.time_s);
     nodes.push_back(r.object_nodes + r.grasp_nodes + r.walk_nodes);
     queries.push_back(static_cast<double>(r.collision_queries));
@@ -108,6 +121,7 @@ Json summaryJson(const SceneBench& b) {
   }
   Json s = Json::object();
   s["runs"] = b.runs.size();
+  s["visibility_by_rule"] = byRule;
   s["solved"] = solved;
   s["invalid"] = invalid;
   s["time_s"] = {{"min", quantile(times, 0)},
@@ -136,7 +150,7 @@ void printSummary(const SceneBench& b, const BenchArgs& args, std::ostream& out)
                 "  path      median %.1f m (box path + walks), about %.0f s of motion\n"
                 "  nodes     median %.0f (object + grasp roadmaps + walking roadmap)\n"
                 "  queries   median %.0f (collision + distance)\n",
-                b.name.c_str(), args.planner.method.c_str(), b.runs.size(), args.threads,
+                b.name.c_str(), b.variant.c_str(), b.runs.size(), args.threads,
                 args.threads == 1 ? "" : "s", s["solved"].get<int>(), b.runs.size(),
                 s["invalid"].get<int>()
                     ? ("  (" + std::to_string(s["invalid"].get<int>()) + " INVALID)").c_str()
@@ -148,6 +162,27 @@ void printSummary(const SceneBench& b, const BenchArgs& args, std::ostream& out)
                 s["motion_time_s_median"].get<double>(), s["nodes_median"].get<double>(),
                 s["queries_median"].get<double>());
   out << buf;
+}
+
+// One line per variant, beside the full method's figures.
+void printAblation(const std::vector<SceneBench>& benches, std::ostream& out) {
+  const Json full = summaryJson(benches.front());
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s ablation, %zu runs each\n  %-26s %7s %9s %9s %8s %9s\n",
+                benches.front().name.c_str(), benches.front().runs.size(), "variant", "solved",
+                "time", "vs full", "regrasps", "path");
+  out << buf;
+  for (const SceneBench& b : benches) {
+    const Json s = summaryJson(b);
+    const double time = s["time_s"]["median"].get<double>();
+    const double fullTime = full["time_s"]["median"].get<double>();
+    std::snprintf(buf, sizeof buf, "  %-26s %3d/%-3zu %7.2f s %8.2fx %4.0f..%-3.0f %7.1f m%s\n",
+                  b.variant.c_str(), s["solved"].get<int>(), b.runs.size(), time,
+                  fullTime > 0 ? time / fullTime : 0.0, s["regrasps"]["min"].get<double>(),
+                  s["regrasps"]["max"].get<double>(), s["path_length_m_median"].get<double>(),
+                  s["invalid"].get<int>() ? "  INVALID PLANS" : "");
+    out << buf;
+  }
 }
 
 std::string hostName() {
@@ -168,8 +203,8 @@ std::string omplLog(const std::vector<SceneBench>& benches, const BenchArgs& arg
   out << "Starting at " << started << "\n";
   out << "<<<|\n";
   for (const std::string& s : args.scenes) out << "scene " << s << "\n";
-  out << "method " << args.planner.method << ", seeds 1.." << args.runs << ", " << args.threads
-      << " threads\n";
+  out << "method " << (args.ablation ? "ablation" : args.planner.method) << ", seeds 1.."
+      << args.runs << ", " << args.threads << " threads\n";
   out << "|>>>\n";
   out << "<<<|\n" << std::thread::hardware_concurrency() << " hardware threads\n|>>>\n";
   out << "1 is the random seed\n";
@@ -181,7 +216,8 @@ std::string omplLog(const std::vector<SceneBench>& benches, const BenchArgs& arg
   out << "status|solved|failed|timeout\n";
   out << benches.size() << " planners\n";
   for (const SceneBench& b : benches) {
-    std::string name = "pivot_" + args.planner.method + "_" + b.name;
+    std::string name = "pivot_" + b.variant + "_" + b.name;
+    std::replace(name.begin(), name.end(), ' ', '_');
     std::replace(name.begin(), name.end(), '-', '_');
     out << name << "\n";
     out << "0 common properties\n";
@@ -208,6 +244,12 @@ std::string omplLog(const std::vector<SceneBench>& benches, const BenchArgs& arg
 }
 
 int runBench(const BenchArgs& args) {
+  if (args.ablation && args.planner.method != "full") {
+    std::cerr << "--ablation turns off the full method's additions one by one: it cannot run with "
+                 "--planner "
+              << args.planner.method << "\n";
+    return kBadInput;
+  }
   try {
     if (!args.json.empty()) checkWritable(args.json);
     if (!args.omplLog.empty()) checkWritable(args.omplLog);
@@ -228,42 +270,64 @@ int runBench(const BenchArgs& args) {
   std::vector<SceneBench> benches;
   RegraspSettings lastSettings;
   const bool tty = ::isatty(STDERR_FILENO);
+  std::vector<Variant> variants;
+  if (args.ablation) {
+    variants.push_back({"full", {}});
+    for (const AdditionInfo& a : plannerAdditions()) {
+      Variant v{std::string("without ") + a.name, {}};
+      v.without.set(static_cast<std::size_t>(a.addition));
+      variants.push_back(v);
+    }
+  } else {
+    std::string name = args.planner.method;
+    for (std::size_t i = 0; i < args.planner.without.size(); ++i)
+      name += (i == 0 ? " without " : ",") + args.planner.without[i];
+    variants.push_back({name, {}});
+  }
   for (const LoadedScene& loaded : scenes) {
     const Scene& scene = loaded.scene;
-    const RegraspSettings settings = args.planner.settingsFor(scene);
-    lastSettings = settings;
-    SceneBench bench;
-    bench.name = scene.name;
-    bench.runs.resize(static_cast<std::size_t>(args.runs));
-    std::atomic<int> next{0}, done{0};
-    std::mutex progressMutex;
-    const auto sceneStart = std::chrono::steady_clock::now();
-    auto worker = [&] {
-      for (int i = next++; i < args.runs; i = next++) {
-        bench.runs[static_cast<std::size_t>(i)] =
-            runOne(scene, settings, static_cast<std::uint64_t>(i + 1));
-        const int d = ++done;
-        if (tty) {
-          std::lock_guard<std::mutex> lock(progressMutex);
-          std::fprintf(stderr, "\r  %s: %d/%d runs ", scene.name.c_str(), d, args.runs);
+    std::vector<SceneBench> sceneBenches;
+    for (const Variant& variant : variants) {
+      RegraspSettings settings = args.planner.settingsFor(scene);
+      settings.without |= variant.without;
+      lastSettings = settings;
+      SceneBench bench;
+      bench.name = scene.name;
+      bench.variant = variant.name;
+      bench.runs.resize(static_cast<std::size_t>(args.runs));
+      std::atomic<int> next{0}, done{0};
+      std::mutex progressMutex;
+      const auto sceneStart = std::chrono::steady_clock::now();
+      auto worker = [&] {
+        for (int i = next++; i < args.runs; i = next++) {
+          bench.runs[static_cast<std::size_t>(i)] =
+              runOne(scene, settings, static_cast<std::uint64_t>(i + 1));
+          const int d = ++done;
+          if (tty) {
+            std::lock_guard<std::mutex> lock(progressMutex);
+            std::fprintf(stderr, "\r  %s, %s: %d/%d runs ", scene.name.c_str(),
+                         variant.name.c_str(), d, args.runs);
+          }
         }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::max(1, args.threads); ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-    if (tty) std::fprintf(stderr, "\r%60s\r", "");
-    bench.wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - sceneStart).count();
-    printSummary(bench, args, std::cout);
-    benches.push_back(std::move(bench));
+      };
+      std::vector<std::thread> pool;
+      for (int t = 0; t < std::max(1, args.threads); ++t) pool.emplace_back(worker);
+      for (std::thread& t : pool) t.join();
+      if (tty) std::fprintf(stderr, "\r%70s\r", "");
+      bench.wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - sceneStart).count();
+      if (!args.ablation) printSummary(bench, args, std::cout);
+      sceneBenches.push_back(std::move(bench));
+    }
+    if (args.ablation) printAblation(sceneBenches, std::cout);
+    for (SceneBench& b : sceneBenches) benches.push_back(std::move(b));
   }
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - startClock).count();
   try {
     if (!args.json.empty()) {
       Json doc = {{"format", "pivot-bench/1"},
-                  {"method", args.planner.method},
+                  {"method", args.ablation ? std::string("ablation") : args.planner.method},
                   {"threads", args.threads},
                   {"runs_per_scene", args.runs}};
       Json list = Json::array();
@@ -282,8 +346,12 @@ int runBench(const BenchArgs& args) {
                           {"regrasp_links", r.regrasp_links},
                           {"walk_nodes", r.walk_nodes},
                           {"queries", r.collision_queries},
+                          {"visibility_end", r.visibility_end},
                           {"message", r.message}});
-        list.push_back({{"scene", b.name}, {"summary", summaryJson(b)}, {"runs", runs}});
+        list.push_back({{"scene", b.name},
+                        {"variant", b.variant},
+                        {"summary", summaryJson(b)},
+                        {"runs", runs}});
       }
       doc["scenes"] = list;
       writeFileAtomically(args.json, dumpJson(doc, 1) + "\n");
@@ -316,6 +384,9 @@ void addBenchCommand(CLI::App& app, CommandRun& run) {
       ->capture_default_str()
       ->check(integerIn(1, 256));
   args->planner.addTo(*sub, false);
+  sub->add_flag("--ablation", args->ablation,
+                "run the full method, then the full method without each addition in turn "
+                "(--planner list names them), and print them side by side");
   sub->add_option("--json", args->json, "write every run and the summaries as JSON here");
   sub->add_option(
       "--ompl-log", args->omplLog,

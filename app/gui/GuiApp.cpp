@@ -154,8 +154,7 @@ void GuiApp::afterChange() {
 }
 
 void GuiApp::startPlanning() {
-  RegraspSettings settings = state_.settings;
-  settings.method = parseMethod(state_.method);
+  const RegraspSettings& settings = state_.settings;
   state_.plannedVersion = state_.version;
   state_.job.start(state_.scene, settings);
   state_.planMessage = "planning...";

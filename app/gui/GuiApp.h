@@ -63,7 +63,6 @@ struct GuiState {
 
   // Planning.
   RegraspSettings settings;
-  std::string method = "full";
   PlannerJob job;
   std::optional<Plan> plan;
   std::uint64_t planVersion = 0;     ///< bumped when a new plan arrives

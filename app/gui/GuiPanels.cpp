@@ -441,11 +441,24 @@ void GuiApp::obstaclePanel() {
 void GuiApp::plannerPanel() {
   Scene& s = state_.scene;
   SceneWidget w{*this, panelEditBefore_};
-  static const char* methods[] = {"full", "diffusion-only", "prm-only"};
-  int method = 0;
-  for (int i = 0; i < 3; ++i)
-    if (state_.method == methods[i]) method = i;
-  if (ImGui::Combo("method", &method, methods, 3)) state_.method = methods[method];
+  RegraspSettings& settings = state_.settings;
+  if (ImGui::BeginCombo("method", methodName(settings.method))) {
+    for (const MethodInfo& m : plannerMethods()) {
+      if (ImGui::Selectable(m.name, m.method == settings.method)) settings.method = m.method;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", m.description);
+    }
+    ImGui::EndCombo();
+  }
+  if (settings.method == PlannerMethod::Full && ImGui::TreeNode("additions")) {
+    // Each addition of the full method to the paper's, on or off alone.
+    for (const AdditionInfo& a : plannerAdditions()) {
+      const std::size_t bit = static_cast<std::size_t>(a.addition);
+      bool on = !settings.without.test(bit);
+      if (ImGui::Checkbox(a.name, &on)) settings.without.set(bit, !on);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", a.description);
+    }
+    ImGui::TreePop();
+  }
   ImGui::InputScalar("seed", ImGuiDataType_U64, &state_.settings.seed);
   sliderDouble("time limit (s)", state_.settings.time_limit_s, 1.0, 300.0, "%.0f");
   const double minRadius = 0.05;

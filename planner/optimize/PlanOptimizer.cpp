@@ -13,6 +13,10 @@ namespace pivot {
 
 namespace {
 
+// Where a transfer keeping its grasp past a regrasp may leave the old one: m back from its end.
+constexpr double kLeaveBack[] = {0.0, 0.5, 1.0, 2.0};
+constexpr double kMinSaving = 1.0;  ///< s of motion a removed regrasp must save
+
 // Cumulative length along a segment's moving frame (edge frame or walking robot).
 std::vector<double> cumulative(const PlanSegment& seg, double turnCost) {
   std::vector<double> c{0.0};
@@ -35,6 +39,7 @@ class Optimizer {
   Optimizer(const Scene& scene, const CollisionWorld& world, Rng& rng, Trace* trace,
             const OptimizeSettings& settings)
       : scene_(scene),
+        world_(world),
         validator_(world, settings.clearance),
         rs_(scene.planner.turning_radius),
         walking_(
@@ -46,6 +51,17 @@ class Optimizer {
   OptimizeReport run(Plan& plan) {
     report_.length_before = planLength(plan);
     mergeRegrasps(plan);
+    // Removed regrasps are checked with the plan validator together: when they fail it, the
+    // plan goes on without them.
+    const Plan before = plan;
+    const OptimizeReport counts = report_;
+    const std::size_t events = trace_ ? trace_->size() : 0;
+    if (settings_.drop_regrasps) dropRegrasps(plan);
+    if (report_.dropped_regrasps > 0 && !validatePlan(scene_, world_, plan).valid()) {
+      plan = before;
+      report_ = counts;
+      if (trace_) trace_->truncate(events);
+    }
     for (std::size_t i = 0; i < plan.segments.size(); ++i) {
       PlanSegment& seg = plan.segments[i];
       if (seg.type == PlanSegment::Type::Transfer) {
@@ -137,6 +153,123 @@ class Optimizer {
              });
   }
 
+  bool validTransfer(int grasp, const PlanarPath& edgePath) const {
+    return validator_.validate(transferAssemblyInEdgeFrame(scene_, grasp), edgePath);
+  }
+
+  // The transfer with `grasp` along `edgePath`, its end samples exactly `first` and `last`.
+  PlanSegment joinedTransfer(int grasp, const PlanarPath& edgePath, const PlanSample& first,
+                             const PlanSample& last) const {
+    PlanSegment seg = sampleTransfer(scene_, grasp, edgePath);
+    seg.samples.front() = first;
+    seg.samples.back() = last;
+    return seg;
+  }
+
+  PlanSample held(const Pose2& object, int grasp) const {
+    return {object, robotPoseForGrasp(scene_, object, grasp),
+            edgePoseForGrasp(scene_, object, grasp)};
+  }
+
+  // A walk round the box standing at `box` from grasp `from` to grasp `to`: straight by the
+  // walking steering, or the middle of `walk` (a walk from another grasp there) joined to the
+  // new ends.
+  std::optional<PlanSegment> rewalk(const PlanSegment& walk, const Pose2& box, int from,
+                                    int to) const {
+    const Pose2 start = robotPoseForGrasp(scene_, box, from);
+    const Pose2 goal = robotPoseForGrasp(scene_, box, to);
+    const PrismPart standing = objectPrismAt(scene_, box);
+    const Assembly walker = walkingAssembly(scene_);
+    const PlanarPath direct = walking_.path(start, goal);
+    if (validator_.validate(walker, direct, &standing)) return sampleTransit(box, from, to, direct);
+    const std::size_t n = walk.samples.size();
+    if (n < 3) return std::nullopt;
+    const std::size_t step = std::max<std::size_t>(1, n / 40);
+    std::optional<PlanarPath> in, out;
+    std::size_t u = 0, v = n - 1;
+    for (std::size_t i = 0; i < n / 2 && !in; i += step) {
+      PlanarPath p = walking_.path(start, walk.samples[i].robot);
+      if (validator_.validate(walker, p, &standing)) in = std::move(p), u = i;
+    }
+    for (std::size_t i = n - 1; i > u + 1 && i >= n / 2 && !out; i = i > step ? i - step : 0) {
+      PlanarPath p = walking_.path(walk.samples[i].robot, goal);
+      if (validator_.validate(walker, p, &standing)) out = std::move(p), v = i;
+    }
+    if (!in || !out) return std::nullopt;
+    // The kept middle was checked against the box where it stood; near the box's new place
+    // it must clear that too, by a sample step more than the validator asks.
+    const double near = walker.radius + std::hypot(scene_.object_sx, scene_.object_sy) / 2.0;
+    for (std::size_t i = u; i <= v; ++i) {
+      const Pose2& q = walk.samples[i].robot;
+      if (planarDistance(q, box) < near &&
+          world_.distance(walker, q, &standing) < settings_.clearance + kSampleStepM)
+        return std::nullopt;
+    }
+    PlanSegment seg = sampleTransit(box, from, to, *in);
+    for (std::size_t i = u + 1; i < v; ++i) seg.samples.push_back({box, walk.samples[i].robot, {}});
+    const PlanSegment tail = sampleTransit(box, from, to, *out);
+    seg.samples.insert(seg.samples.end(), tail.samples.begin(), tail.samples.end());
+    seg.samples.front().robot = start;
+    seg.samples.back().robot = goal;
+    return seg;
+  }
+
+  // Index of the last sample at least `d` m back from a segment's end.
+  static std::size_t sampleBack(const std::vector<double>& c, double d) {
+    std::size_t i = 0;
+    while (i + 1 < c.size() && c[i + 1] <= c.back() - d) ++i;
+    return i;
+  }
+
+  // A regrasp between two transfers where the grasp held before could carry the box on to
+  // the second transfer's end: a Reeds-Shepp transfer from near the regrasp, and the walk
+  // after it (if any) starting from that grasp.
+  void dropRegrasps(Plan& plan) {
+    std::vector<PlanSegment>& segs = plan.segments;
+    for (std::size_t k = 1; k + 1 < segs.size(); ++k) {
+      if (segs[k].type != PlanSegment::Type::Transit ||
+          segs[k - 1].type != PlanSegment::Type::Transfer ||
+          segs[k + 1].type != PlanSegment::Type::Transfer)
+        continue;
+      const PlanSegment& a = segs[k - 1];
+      const PlanSegment& b = segs[k + 1];
+      const std::vector<double> c = cumulative(a, 0.0);
+      const PlanSample end = held(b.samples.back().object, a.grasp);
+      const double before = planMotionSeconds(plan, settings_.motion_time);
+      for (double back : kLeaveBack) {
+        const std::size_t j = sampleBack(c, back);
+        if (j == 0) continue;
+        const PlanarPath path = rs_.path(*a.samples[j].edge, *end.edge);
+        if (!validTransfer(a.grasp, path)) continue;
+        Plan candidate = plan;
+        std::vector<PlanSegment>& cs = candidate.segments;
+        PlanSegment carried = cs[k - 1];
+        carried.samples.resize(j);
+        const PlanSegment more = joinedTransfer(a.grasp, path, a.samples[j], end);
+        carried.samples.insert(carried.samples.end(), more.samples.begin(), more.samples.end());
+        cs[k - 1] = std::move(carried);
+        if (k + 2 < cs.size()) {
+          const std::optional<PlanSegment> walk =
+              rewalk(cs[k + 2], end.object, a.grasp, cs[k + 2].to_grasp);
+          if (!walk) continue;
+          cs[k + 2] = *walk;
+        }
+        cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(k),
+                 cs.begin() + static_cast<std::ptrdiff_t>(k) + 2);
+        const double after = planMotionSeconds(candidate, settings_.motion_time);
+        if (after > before - kMinSaving) continue;
+        plan = std::move(candidate);
+        ++report_.dropped_regrasps;
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "removed regrasp %zu: %.0f s -> %.0f s of motion", k, before,
+                      after);
+        note(plan, buf);
+        --k;  // the segment now at k may be another transit
+        break;
+      }
+    }
+  }
+
   // A transit back to the grasp it left changes nothing; consecutive transits are one walk.
   void mergeRegrasps(Plan& plan) {
     std::vector<PlanSegment>& segs = plan.segments;
@@ -175,6 +308,7 @@ class Optimizer {
   }
 
   const Scene& scene_;
+  const CollisionWorld& world_;
   MotionValidator validator_;
   ReedsSheppSteering rs_;
   WalkingSteering walking_;

@@ -5,6 +5,7 @@
 #include "collision/CollisionWorld.h"
 #include "collision/MotionValidator.h"
 #include "geometry/Random.h"
+#include "plan/MotionTime.h"
 #include "plan/Plan.h"
 #include "scene/Scene.h"
 #include "trace/Trace.h"
@@ -14,6 +15,10 @@ namespace pivot {
 struct OptimizeSettings {
   int shortcut_attempts = 40;  ///< random shortcut attempts per segment
   double clearance = 0.01;     ///< kept from the obstacles by shortcuts, m (as the planner's)
+  /// Regrasps between two transfers are removed where the grasp before can carry on.
+  bool drop_regrasps = true;
+  /// What removing a regrasp must save: seconds of robot motion.
+  MotionTimeModel motion_time;
 };
 
 struct OptimizeReport {
@@ -21,6 +26,7 @@ struct OptimizeReport {
   double length_after = 0.0;
   int shortcuts = 0;
   int merged_regrasps = 0;
+  int dropped_regrasps = 0;    ///< replaced by a transfer with the grasp held before
   bool kept_original = false;  ///< the optimized plan failed validation and was discarded
 };
 
@@ -28,9 +34,11 @@ struct OptimizeReport {
 /// far the robot walks during transits (both measured between samples).
 double planLength(const Plan& plan);
 
-/// Path optimization (paper VI): shortcuts each transfer by Reeds-Shepp re-steering of its
-/// supporting edge and each transit by walking steering around the standing box, and merges
-/// regrasps that change nothing. Every change is validated; the plan only gets shorter, and the
+/// Path optimization (paper VI): merges regrasps that change nothing; removes a regrasp where a
+/// Reeds-Shepp transfer keeping the grasp held before reaches the next transfer's end and saves
+/// robot motion (the walk after it, if any, then starts from that grasp); then shortcuts each
+/// transfer by Reeds-Shepp re-steering of its supporting edge and each transit by walking
+/// steering around the standing box. Every change is validated; the plan only gets shorter, and the
 /// result is checked with the plan validator before it replaces the input. Appends an Optimize
 /// event per accepted change and the final Done phase to `trace`.
 OptimizeReport optimizePlan(const Scene& scene, const CollisionWorld& world, Plan& plan, Rng& rng,

@@ -19,6 +19,8 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
     Rng rng(settings.seed ^ 0x9e3779b97f4a7c15ULL);
     OptimizeSettings optimize;
     optimize.clearance = settings.clearance;
+    optimize.motion_time = settings.motion_time;
+    optimize.drop_regrasps = settings.uses(Addition::DropRegrasps);
     run.optimization =
         optimizePlan(scene, planner.world(), run.plan, rng, &planner.trace(), optimize);
   } else {
@@ -37,6 +39,7 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
   run.plan.stats["unoptimized_length_m"] = run.optimization.length_before;
   run.plan.stats["shortcuts"] = run.optimization.shortcuts;
   run.plan.stats["merged_regrasps"] = run.optimization.merged_regrasps;
+  run.plan.stats["dropped_regrasps"] = run.optimization.dropped_regrasps;
   run.plan.stats["motion_time_s"] = planMotionSeconds(run.plan, settings.motion_time);
   return run;
 }

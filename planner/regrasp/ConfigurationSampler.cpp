@@ -50,12 +50,12 @@ std::optional<Pose2> ConfigurationSampler::narrow(Rng& rng) const {
   return mid;
 }
 
-std::optional<Pose2> ConfigurationSampler::sample(Rng& rng, int tries) const {
+std::optional<Pose2> ConfigurationSampler::sample(Rng& rng, int tries, bool bridges) const {
   // A bridge test succeeds a few times in a thousand, a uniform draw most of the time: mixing
   // them attempt by attempt would return almost only uniform samples. So half the calls are
   // bridge calls, with many more (cheap) attempts; when no bridge is found they fall back to
   // uniform draws, so open scenes still get samples.
-  if (rng.uniform() < 0.5) {
+  if (bridges && rng.uniform() < 0.5) {
     for (int i = 0; i < tries * kBridgeAttemptsPerTry; ++i)
       if (auto q = narrow(rng)) return q;
   }

@@ -21,9 +21,9 @@ class ConfigurationSampler {
 
   /// Anywhere in the bounds, any heading; may collide.
   Pose2 uniform(Rng& rng) const;
-  /// A free configuration, or nothing. Half the calls first try up to 10 * `tries` bridge
-  /// tests (narrow()); then up to `tries` uniform draws.
-  std::optional<Pose2> sample(Rng& rng, int tries = 50) const;
+  /// A free configuration, or nothing. With `bridges`, half the calls first try up to
+  /// 10 * `tries` bridge tests (narrow()); then up to `tries` uniform draws.
+  std::optional<Pose2> sample(Rng& rng, int tries = 50, bool bridges = true) const;
   /// A free configuration in a narrow place (bridge test), or nothing.
   std::optional<Pose2> narrow(Rng& rng) const;
   /// Heading of the footprint edge nearest to (x, y), plus a random multiple of pi/2 and a little

@@ -32,7 +32,7 @@ MultiplexedRoadmaps::MultiplexedRoadmaps(const Scene& scene, const CollisionWorl
   grids_.assign(static_cast<std::size_t>(n), PlanarGrid(1.0));
   regraspNode_.resize(static_cast<std::size_t>(n));
   graspNodeOfObject_.resize(static_cast<std::size_t>(n));
-  carrySeconds_.resize(static_cast<std::size_t>(n));
+  carryCost_.resize(static_cast<std::size_t>(n));
   global_.resize(static_cast<std::size_t>(n));
 }
 
@@ -66,8 +66,9 @@ bool MultiplexedRoadmaps::tryEdge(int g, int node, int m) {
   const PlanarPath path = transferPath(g, node, m);
   if (!validator_->validate(heldInEdgeFrame_[static_cast<std::size_t>(g)], path)) return false;
   const int e = r.addEdge(node, m, path.length(), path.word());
-  carrySeconds_[static_cast<std::size_t>(g)].push_back(
-      carrySeconds(settings_->motion_time, pathExtent(path)));
+  carryCost_[static_cast<std::size_t>(g)].push_back(
+      settings_->uses(Addition::MotionTime) ? carrySeconds(settings_->motion_time, pathExtent(path))
+                                            : path.length());
   components_.unite(globalId({g, node}), globalId({g, m}));
   if (trace_) trace_->edge({RoadmapRef::Kind::Grasp, g}, e, node, m, path.word(), path.length());
   return true;
@@ -78,14 +79,17 @@ void MultiplexedRoadmaps::connectInGrasp(int g, int node, const std::vector<int>
   const Pose2 q = r.node(node).q;
   // The object roadmap's neighbours first: its edges are free for the box, often for the robot
   // too, and they are the aligned moves through narrow places that nearest-first would miss.
-  for (int m : preferred) tryEdge(g, node, m);
+  if (settings_->uses(Addition::ObjectEdges))
+    for (int m : preferred) tryEdge(g, node, m);
   const Pose2 edge = edgePoseForGrasp(*scene_, q, g);
   std::vector<int> near;
   grids_[static_cast<std::size_t>(g)].near(q.x, q.y, settings_->grasp_radius, near);
   std::vector<std::pair<double, int>> scored;
   for (int m : near) {
     if (m == node || planarDistance(r.node(m).q, q) > settings_->grasp_radius) continue;
-    if (std::find(preferred.begin(), preferred.end(), m) != preferred.end()) continue;
+    if (settings_->uses(Addition::ObjectEdges) &&
+        std::find(preferred.begin(), preferred.end(), m) != preferred.end())
+      continue;
     scored.push_back({steering_->distance(edge, edgePoseForGrasp(*scene_, r.node(m).q, g)), m});
   }
   std::sort(scored.begin(), scored.end());
@@ -182,15 +186,18 @@ bool MultiplexedRoadmaps::linkRegrasp(const GraspNode& a, const GraspNode& b, co
   const int ga = globalId(a), gb = globalId(b);
   const int ra = regraspNode_[static_cast<std::size_t>(a.grasp)][static_cast<std::size_t>(a.node)];
   const int rb = regraspNode_[static_cast<std::size_t>(b.grasp)][static_cast<std::size_t>(b.node)];
-  std::optional<PlanarPath> walk = walkAround(q, a.grasp, b.grasp, box);
+  std::optional<PlanarPath> walk;
+  if (settings_->uses(Addition::WalkRound)) walk = walkAround(q, a.grasp, b.grasp, box);
   if (!walk) {
     if (!always && components_.find(ga) == components_.find(gb)) return false;
     walk = walks_->query(regrasp_.node(ra).q, regrasp_.node(rb).q, box);
   }
   if (!walk) return false;
   const int e = regrasp_.addEdge(ra, rb, walk->length(), "walk");
-  linkSeconds_.push_back(walkSeconds(settings_->motion_time, pathExtent(*walk)) +
-                         settings_->motion_time.regraspSeconds());
+  linkCost_.push_back(settings_->uses(Addition::MotionTime)
+                          ? walkSeconds(settings_->motion_time, pathExtent(*walk)) +
+                                settings_->motion_time.regraspSeconds()
+                          : walk->length());
   walkOfLink_.push_back(std::move(*walk));
   components_.unite(ga, gb);
   if (trace_) trace_->regrasp(e, ra, rb, q, a.grasp, b.grasp, walkOfLink_.back());
@@ -279,7 +286,7 @@ const PlanarPath* MultiplexedRoadmaps::walkBetween(const GraspNode& a, const Gra
 
 std::optional<MultiplexedPath> MultiplexedRoadmaps::findPath() const {
   // Dijkstra over all roadmaps at once, from every start node to the nearest goal node, in
-  // seconds of robot motion.
+  // seconds of robot motion (or metres, without the motion-time addition).
   const std::size_t n = globalNodes_.size();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<int> previous(n, -1);
@@ -312,7 +319,7 @@ std::optional<MultiplexedPath> MultiplexedRoadmaps::findPath() const {
       }
     };
     const Roadmap& r = grasp_[static_cast<std::size_t>(node.grasp)];
-    const std::vector<double>& carry = carrySeconds_[static_cast<std::size_t>(node.grasp)];
+    const std::vector<double>& carry = carryCost_[static_cast<std::size_t>(node.grasp)];
     for (int e : r.incident(node.node)) {
       const RoadmapEdge& edge = r.edge(e);
       relax(globalId({node.grasp, edge.a == node.node ? edge.b : edge.a}),
@@ -324,7 +331,7 @@ std::optional<MultiplexedPath> MultiplexedRoadmaps::findPath() const {
       const RoadmapEdge& edge = regrasp_.edge(e);
       const int other = edge.a == rn ? edge.b : edge.a;
       relax(globalId(regraspOwner_[static_cast<std::size_t>(other)]),
-            linkSeconds_[static_cast<std::size_t>(e)]);
+            linkCost_[static_cast<std::size_t>(e)]);
     }
   }
   if (reached < 0) return std::nullopt;

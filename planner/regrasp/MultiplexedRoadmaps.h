@@ -30,7 +30,9 @@ struct GraspNode {
 /// manipulation edge (same grasp) or by a regrasp link (same box pose, another grasp).
 struct MultiplexedPath {
   std::vector<GraspNode> nodes;
-  double cost = 0.0;  ///< seconds of robot motion, without the fixed time of the first transfer
+  /// Seconds of robot motion, without the fixed time of the first transfer (metres travelled
+  /// when the search does not weigh motion time).
+  double cost = 0.0;
   int regrasps = 0;
 };
 
@@ -122,8 +124,8 @@ class MultiplexedRoadmaps {
   std::vector<GraspNode> regraspOwner_;              ///< regrasp node -> grasp node
   std::vector<std::vector<int>> graspNodeOfObject_;  ///< [grasp][object node] -> grasp node or -1
   std::vector<PlanarPath> walkOfLink_;               ///< regrasp edge -> walk from edge.a to edge.b
-  std::vector<double> linkSeconds_;                  ///< regrasp edge -> walk + grasp changes, s
-  std::vector<std::vector<double>> carrySeconds_;    ///< [grasp][edge] -> carrying time, s
+  std::vector<double> linkCost_;                     ///< regrasp edge -> walk + grasp changes, s
+  std::vector<std::vector<double>> carryCost_;       ///< [grasp][edge] -> carrying time, s
   std::vector<std::vector<int>> global_;             ///< [grasp][node] -> global id
   std::vector<GraspNode> globalNodes_;
   mutable UnionFind components_;

@@ -1,24 +1,69 @@
 #pragma once
 
+#include <bitset>
 #include <chrono>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <string>
+#include <string_view>
 
 #include "plan/MotionTime.h"
 #include "regrasp/WalkRoadmap.h"
 
 namespace pivot {
 
-/// Which parts of the method run: the full method, diffusion without the visibility
-/// preprocessing (the paper's comparison point), or the roadmaps without diffusion.
-enum class PlannerMethod { Full, DiffusionOnly, PrmOnly };
+/// Which parts of the method run: the full method with our additions, the paper's method
+/// without them, diffusion without the visibility preprocessing, or the roadmaps without
+/// diffusion.
+enum class PlannerMethod { Full, Paper, DiffusionOnly, PrmOnly };
 
+struct MethodInfo {
+  PlannerMethod method;
+  const char* name;
+  const char* description;
+};
+/// Every method, in the order `--planner list` shows them.
+std::span<const MethodInfo> plannerMethods();
 const char* methodName(PlannerMethod method);
+std::optional<PlannerMethod> findMethod(std::string_view name);
+
+/// What the full method adds to the paper's (docs/planner.md, "Additions to the paper"). Each
+/// can be turned off alone; `paper` turns them all off.
+enum class Addition {
+  GapCrossings,      ///< every gap between obstacles tried as a crossing first
+  PassageCrossings,  ///< narrow samples tried as straight crossings (visibility, diffusion)
+  TurnedCrossings,   ///< each crossing also with the box turned round
+  NarrowSampling,    ///< half the box samples and diffusion targets from bridge tests
+  NearGuards,        ///< visibility tried only against guards within visibility_radius
+  VisibilityCap,     ///< the visibility PRM also ends at visibility_max_nodes
+  ObjectEdges,       ///< grasp nodes first linked to their object roadmap neighbours
+  WalkRound,         ///< a short walk round the box before the walking roadmap is asked
+  SearchOnce,        ///< every object node multiplexed (critical first) before one search
+  DropRegrasps,      ///< after a path is found, transfers that keep one grasp further
+  Reachability,      ///< a quick proof that the box cannot reach the goal
+  MotionTime,        ///< the search weighs seconds of motion (else metres travelled)
+};
+inline constexpr int kAdditionCount = 12;
+
+struct AdditionInfo {
+  Addition addition;
+  const char* name;
+  const char* description;
+};
+std::span<const AdditionInfo> plannerAdditions();
+const char* additionName(Addition addition);
+std::optional<Addition> findAddition(std::string_view name);
 
 /// Settings of one planning run; the scene's `planner` section supplies seed, time limit and
 /// turning radius. Defaults are documented in docs/planner.md.
 struct RegraspSettings {
   PlannerMethod method = PlannerMethod::Full;
+  /// Additions turned off (method Paper turns off every one).
+  std::bitset<kAdditionCount> without;
+  bool uses(Addition a) const {
+    return method != PlannerMethod::Paper && !without.test(static_cast<std::size_t>(a));
+  }
   std::uint64_t seed = 1;
   double time_limit_s = 60.0;
   /// Where the time limit's clock starts: the caller's start (reading the scene and building
@@ -32,7 +77,8 @@ struct RegraspSettings {
 
   // Object visibility PRM.
   int visibility_stop = 200;  ///< stop after this many consecutive samples add no guard
-  int visibility_max_nodes = 300;
+  /// Guards and connectors at most (critical nodes, on their edges, do not count).
+  int visibility_max_nodes = 100;
   double visibility_radius = 4.0;     ///< guards farther than this (planar, m) are not tried
   double critical_resolution = 0.02;  ///< step through blocked stretches of an edge, m
 

@@ -23,18 +23,6 @@ constexpr double kSamePlace = 0.05;     ///< nodes this close (planar, m) stand 
 
 }  // namespace
 
-const char* methodName(PlannerMethod method) {
-  switch (method) {
-    case PlannerMethod::Full:
-      return "full";
-    case PlannerMethod::DiffusionOnly:
-      return "diffusion-only";
-    case PlannerMethod::PrmOnly:
-      return "prm-only";
-  }
-  return "full";
-}
-
 RegraspPlanner::RegraspPlanner(const Scene& scene, const RegraspSettings& settings)
     : scene_(&scene),
       settings_(settings),
@@ -62,12 +50,22 @@ double RegraspPlanner::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime_).count();
 }
 
-void RegraspPlanner::enter(Phase phase) {
+void RegraspPlanner::enter(Phase phase, const std::string& why) {
   const double now = elapsed();
   phaseTimes_.push_back({phaseName(phase_), now - phaseStart_});
   phaseStart_ = now;
   phase_ = phase;
-  trace_.phase(phase);
+  trace_.phase(phase, why);
+}
+
+std::string RegraspPlanner::visibilityEnd() const {
+  const char* reason = prm_->stopReason();
+  if (!reason) return "";
+  if (std::string(reason) == "rule")
+    return "visibility ended by the rule: " + std::to_string(settings_.visibility_stop) +
+           " samples in a row added no guard";
+  return "visibility ended at the cap of " + std::to_string(settings_.visibility_max_nodes) +
+         " guards and connectors";
 }
 
 void RegraspPlanner::finish(PlanStatus status, const std::string& message) {
@@ -103,7 +101,7 @@ void RegraspPlanner::trySolve() {
   if (!roadmaps_->connected()) return;
   path_ = roadmaps_->findPath();
   if (!path_) return;
-  dropRegrasps();
+  if (settings_.uses(Addition::DropRegrasps)) dropRegrasps();
   plan_.segments = extractSegments(*scene_, *roadmaps_, *path_);
   trace_.solution(path_->cost, path_->regrasps);
   finish(PlanStatus::Solved, "");
@@ -185,12 +183,12 @@ bool RegraspPlanner::seedPending() {
 
 bool RegraspPlanner::diffuse() {
   // Narrow passages stay hard to hit by growing trees: keep adding passage crossings.
-  if (rng_.uniform() < 0.25) {
+  if (settings_.uses(Addition::PassageCrossings) && rng_.uniform() < 0.25) {
     if (prm_->samplePassage(rng_)) seedPending();
     return true;
   }
   // Dynamic-domain RRT over box poses, from the nearest object node (paper Fig. 7, lines 20-29).
-  const Pose2 target = rng_.uniform() < 0.5
+  const Pose2 target = !settings_.uses(Addition::NarrowSampling) || rng_.uniform() < 0.5
                            ? prm_->sampler().uniform(rng_)
                            : prm_->sampler().narrow(rng_).value_or(prm_->sampler().uniform(rng_));
   std::vector<int> near = prm_->nearest(target, 3.0, 1);
@@ -225,6 +223,7 @@ bool RegraspPlanner::step() {
     started_ = true;
     startTime_ = settings_.clock_start.value_or(std::chrono::steady_clock::now());
     trace_.phase(Phase::Walk);
+    if (!settings_.uses(Addition::Reachability)) return true;
     // The proof is a shortcut for scenes that cannot be solved: it gets a tenth of the time.
     const ReachabilityResult reach = checkBoxReachability(*scene_, *world_, [this] {
       return elapsed() > kReachabilityShare * settings_.time_limit_s ||
@@ -245,26 +244,32 @@ bool RegraspPlanner::step() {
       enter(Phase::Visibility);
       startNode_ = prm_->addNode(scene_->start, NodeKind::Start);
       goalNode_ = prm_->addNode(scene_->goal, NodeKind::Goal);
-      if (settings_.method == PlannerMethod::DiffusionOnly) enter(Phase::Seeding);
+      if (settings_.method == PlannerMethod::DiffusionOnly)
+        enter(Phase::Seeding, "visibility skipped (diffusion-only)");
       return true;
     case Phase::Visibility:
-      if (!prm_->step(rng_)) enter(Phase::Seeding);
+      if (!prm_->step(rng_)) enter(Phase::Seeding, visibilityEnd());
       return true;
     case Phase::Seeding: {
+      const bool once = settings_.uses(Addition::SearchOnce);
       if (seeded_.empty()) {
         roadmaps_->addStart(scene_->start, startNode_);
         roadmaps_->addGoal(scene_->goal, goalNode_);
         seeded_.assign(static_cast<std::size_t>(prm_->roadmap().nodeCount()), 0);
         domain_.assign(seeded_.size(), std::numeric_limits<double>::infinity());
         // Critical configurations first: they are where regrasps happen (paper IV).
-        for (int id : prm_->criticalNodes()) seedOrder_.push_back(id);
+        if (once)
+          for (int id : prm_->criticalNodes()) seedOrder_.push_back(id);
         for (int id = 0; id < prm_->roadmap().nodeCount(); ++id)
-          if (prm_->roadmap().node(id).kind != NodeKind::Critical) seedOrder_.push_back(id);
+          if (!once || prm_->roadmap().node(id).kind != NodeKind::Critical)
+            seedOrder_.push_back(id);
         return true;
       }
       if (seedNext_ < seedOrder_.size()) {
         seedObjectNode(seedOrder_[seedNext_++]);
-        return true;
+        // The paper searches after each object node (Fig. 7, lines 14-19).
+        if (!once) trySolve();
+        return !finished_;
       }
       // Search once every object node is in: the first connection found while seeding tends
       // to take more regrasps than the whole roadmap needs.
@@ -335,6 +340,10 @@ Plan RegraspPlanner::plan() const {
   Plan p = plan_;
   Json stats = Json::object();
   stats["method"] = methodName(settings_.method);
+  Json without = Json::array();
+  for (const AdditionInfo& a : plannerAdditions())
+    if (!settings_.uses(a.addition)) without.push_back(a.name);
+  stats["without"] = without;
   Json phases = Json::object();
   for (const auto& [name, seconds] : phaseTimes_)
     if (name != "done") phases[name] = seconds;
@@ -344,6 +353,7 @@ Plan RegraspPlanner::plan() const {
   stats["object_nodes"] = prm_->roadmap().nodeCount();
   stats["object_edges"] = prm_->roadmap().edgeCount();
   stats["critical_nodes"] = prm_->criticalNodes().size();
+  stats["visibility_nodes"] = prm_->visibilityNodes();
   // Why the visibility phase ended; the paper's rule, or our cap, or it never ran to its end.
   const char* reason = prm_->stopReason();
   stats["visibility_end"] = settings_.method == PlannerMethod::DiffusionOnly ? "skipped"

@@ -65,7 +65,9 @@ class RegraspPlanner {
   const CollisionWorld& world() const { return *world_; }
 
  private:
-  void enter(Phase phase);
+  void enter(Phase phase, const std::string& why = "");
+  /// The trace's words for why the visibility phase ended.
+  std::string visibilityEnd() const;
   void seedObjectNode(int id);
   bool seedPending();
   bool diffuse();

@@ -15,6 +15,9 @@ const RoadmapRef kObject{RoadmapRef::Kind::Object, 0};
 // Critical configurations closer than this to an existing one add nothing new.
 constexpr double kCriticalMergeM = 0.05;
 constexpr double kCriticalMergeRad = 0.1;
+// A crossing whose middle is this close to a known crossing's, heading alike, covers nothing new.
+constexpr double kCrossingMergeM = 0.3;
+constexpr double kCrossingMergeRad = 0.3;
 
 }  // namespace
 
@@ -32,7 +35,7 @@ VisibilityPrm::VisibilityPrm(const Scene& scene, const CollisionWorld& world,
       grid_(1.0) {
   for (std::size_t g = 0; g < scene.grasps.size(); ++g)
     heldByGrasp_.push_back(transferAssembly(scene, static_cast<int>(g)));
-  findGaps();
+  if (settings.uses(Addition::GapCrossings)) findGaps();
 }
 
 void VisibilityPrm::findGaps() {
@@ -50,6 +53,7 @@ int VisibilityPrm::addNode(const Pose2& q, NodeKind kind) {
   if (kind == NodeKind::Guard || kind == NodeKind::Start || kind == NodeKind::Goal)
     guards_.push_back(id);
   if (kind == NodeKind::Critical) critical_.push_back(id);
+  if (kind == NodeKind::Guard || kind == NodeKind::Connector) ++visibilityNodes_;
   if (trace_) trace_->node(kObject, id, q, kind);
   return id;
 }
@@ -107,13 +111,14 @@ void VisibilityPrm::addCriticalNodes(int a, int b, const PlanarPath& path) {
 
 const char* VisibilityPrm::stopReason() const {
   if (failures_ >= settings_->visibility_stop) return "rule";
-  if (roadmap_.nodeCount() >= settings_->visibility_max_nodes) return "node cap";
+  if (settings_->uses(Addition::VisibilityCap) &&
+      visibilityNodes_ >= settings_->visibility_max_nodes)
+    return "node cap";
   return nullptr;
 }
 
 bool VisibilityPrm::finished() const {
-  return failures_ >= settings_->visibility_stop ||
-         roadmap_.nodeCount() >= settings_->visibility_max_nodes;
+  return stopReason() != nullptr;
 }
 
 std::vector<int> VisibilityPrm::nearest(const Pose2& q, double radius, std::size_t count) const {
@@ -153,7 +158,18 @@ Pose2 VisibilityPrm::centred(const Pose2& q) const {
   return best;
 }
 
-bool VisibilityPrm::crossPassage(const Pose2& sample, bool asDiffusion) {
+bool VisibilityPrm::knownCrossing(const Pose2& q) const {
+  const bool turned = settings_->uses(Addition::TurnedCrossings);
+  for (const Pose2& p : crossings_) {
+    if (planarDistance(p, q) > kCrossingMergeM) continue;
+    const double turn = std::abs(wrapAngle(p.yaw - q.yaw));
+    if (turn < kCrossingMergeRad || (turned && std::numbers::pi - turn < kCrossingMergeRad))
+      return true;
+  }
+  return false;
+}
+
+VisibilityPrm::Crossing VisibilityPrm::crossPassage(const Pose2& sample, bool asDiffusion) {
   // A narrow place is crossed along its axis: straight through, from just outside on one side
   // to just outside on the other. Random samples almost never line up like that. The sample's
   // heading follows the nearest obstacle; the passage may run along it or across it.
@@ -164,7 +180,10 @@ bool VisibilityPrm::crossPassage(const Pose2& sample, bool asDiffusion) {
       const Pose2 ahead = compose(q, {d, 0.0, 0.0});
       PlanarPath in, out;
       if (!sees(back, q, &in) || !sees(q, ahead, &out)) continue;
+      if (!asDiffusion && knownCrossing(q)) return Crossing::Known;
       addCrossing(back, q, ahead, in, out, asDiffusion);
+      if (!asDiffusion) crossings_.push_back(q);
+      if (!settings_->uses(Addition::TurnedCrossings)) return Crossing::Added;
       // The box turned round stands where it stood, but the robot holds it from the other
       // side: a crossing each way lets the search choose the side without a U-turn.
       const auto turned = [](const Pose2& p) {
@@ -172,10 +191,10 @@ bool VisibilityPrm::crossPassage(const Pose2& sample, bool asDiffusion) {
       };
       if (sees(turned(back), turned(q), &in) && sees(turned(q), turned(ahead), &out))
         addCrossing(turned(back), turned(q), turned(ahead), in, out, asDiffusion);
-      return true;
+      return Crossing::Added;
     }
   }
-  return false;
+  return Crossing::None;
 }
 
 void VisibilityPrm::addCrossing(const Pose2& back, const Pose2& q, const Pose2& ahead,
@@ -189,7 +208,7 @@ void VisibilityPrm::addCrossing(const Pose2& back, const Pose2& q, const Pose2& 
 
 bool VisibilityPrm::samplePassage(Rng& rng) {
   for (int i = 0; i < 20; ++i) {
-    if (auto q = sampler_.narrow(rng)) return crossPassage(*q, true);
+    if (auto q = sampler_.narrow(rng)) return crossPassage(*q, true) == Crossing::Added;
   }
   return false;
 }
@@ -200,25 +219,31 @@ bool VisibilityPrm::step(Rng& rng) {
     crossPassage(gaps_[nextGap_++], false);
     return !finished();
   }
+  const bool narrowSampling = settings_->uses(Addition::NarrowSampling);
   std::optional<Pose2> sample;
-  if (rng.uniform() < 0.5) {
+  if (narrowSampling && rng.uniform() < 0.5) {
     for (int i = 0; i < 20 && !sample; ++i) sample = sampler_.narrow(rng);
-    if (sample && crossPassage(*sample, false)) {
-      failures_ = 0;
-      return !finished();
+    if (sample && settings_->uses(Addition::PassageCrossings)) {
+      // A crossing is new guards; one already known is a sample that added none.
+      const Crossing crossing = crossPassage(*sample, false);
+      if (crossing != Crossing::None) {
+        failures_ = crossing == Crossing::Added ? 0 : failures_ + 1;
+        return !finished();
+      }
     }
   }
-  if (!sample) sample = sampler_.sample(rng);
+  if (!sample) sample = sampler_.sample(rng, 50, narrowSampling);
   if (!sample) {
     ++failures_;
     return !finished();
   }
   const Pose2 q = *sample;
   // One visible guard per component is enough to decide; nearest guards first.
+  const bool nearGuards = settings_->uses(Addition::NearGuards);
   std::vector<std::pair<double, int>> candidates;
   for (int g : guards_) {
     const Pose2& p = roadmap_.node(g).q;
-    if (planarDistance(p, q) <= settings_->visibility_radius)
+    if (!nearGuards || planarDistance(p, q) <= settings_->visibility_radius)
       candidates.push_back({steering_->distance(q, p), g});
   }
   std::sort(candidates.begin(), candidates.end());

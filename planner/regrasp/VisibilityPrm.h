@@ -24,7 +24,8 @@ namespace pivot {
 /// A sample from the narrow-passage sampler is first tried as a passage crossing: it and two
 /// poses just outside the passage along its heading go in with the two straight edges between
 /// them (the outer two as guards), since only such aligned triples get a box through a slot;
-/// and the same triple with the box turned round, so that either face can lead.
+/// and the same triple with the box turned round, so that either face can lead. Each of these
+/// additions to the paper's PRM can be turned off (RegraspSettings::without).
 class VisibilityPrm {
  public:
   VisibilityPrm(const Scene& scene, const CollisionWorld& world, const MotionValidator& validator,
@@ -36,7 +37,8 @@ class VisibilityPrm {
   void addEdge(int a, int b, const PlanarPath& path);
 
   /// One visibility sample. Returns false once the stop rule holds (no new guard for
-  /// settings.visibility_stop samples in a row, or the node cap).
+  /// settings.visibility_stop samples in a row, a known crossing counting as none), or the cap
+  /// on guards and connectors.
   bool step(Rng& rng);
   bool finished() const;
   /// Why step() stopped: "rule" (no new guard in visibility_stop samples), "node cap", or
@@ -53,12 +55,17 @@ class VisibilityPrm {
   /// Critical nodes in the order they were found.
   const std::vector<int>& criticalNodes() const { return critical_; }
   int consecutiveFailures() const { return failures_; }
+  /// Guards and connectors, what the cap counts.
+  int visibilityNodes() const { return visibilityNodes_; }
   const ConfigurationSampler& sampler() const { return sampler_; }
 
  private:
+  enum class Crossing { Added, Known, None };
   bool sees(const Pose2& from, const Pose2& to, PlanarPath* path) const;
-  /// `asDiffusion`: the nodes are diffusion nodes, not guards and a connector.
-  bool crossPassage(const Pose2& sample, bool asDiffusion);
+  /// `asDiffusion`: the nodes are diffusion nodes, not guards and a connector, and they go in
+  /// even where a crossing is known.
+  Crossing crossPassage(const Pose2& sample, bool asDiffusion);
+  bool knownCrossing(const Pose2& q) const;
   void addCrossing(const Pose2& back, const Pose2& q, const Pose2& ahead, const PlanarPath& in,
                    const PlanarPath& out, bool asDiffusion);
   Pose2 centred(const Pose2& q) const;
@@ -79,7 +86,9 @@ class VisibilityPrm {
   std::vector<int> guards_;
   std::vector<int> critical_;
   int failures_ = 0;
-  std::vector<Pose2> gaps_;  ///< passage candidates from the obstacles' geometry
+  int visibilityNodes_ = 0;       ///< guards and connectors
+  std::vector<Pose2> crossings_;  ///< middles of the crossings made by step()
+  std::vector<Pose2> gaps_;       ///< passage candidates from the obstacles' geometry
   std::size_t nextGap_ = 0;
 };
 

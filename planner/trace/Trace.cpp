@@ -34,11 +34,12 @@ const char* phaseName(Phase phase) {
   return "walk";
 }
 
-void Trace::phase(Phase p) {
+void Trace::phase(Phase p, const std::string& why) {
   if (!enabled_) return;
   TraceEvent e;
   e.type = TraceEvent::Type::Phase;
   e.phase = p;
+  e.text = why;
   events_.push_back(std::move(e));
 }
 

@@ -34,7 +34,7 @@ const char* phaseName(Phase phase);
 /// the same trace byte for byte.
 struct TraceEvent {
   enum class Type : std::uint8_t {
-    Phase,     ///< a phase begins: `phase`
+    Phase,     ///< a phase begins: `phase`; `text` may say why the one before ended
     Node,      ///< node `id` added to `roadmap` at `q` with `kind`
     Edge,      ///< edge `id` added to `roadmap` between nodes `a` and `b`: `word`, `length`
     Regrasp,   ///< regrasp link: regrasp roadmap edge `id` between nodes `a` and `b`, the robot
@@ -62,7 +62,8 @@ struct TraceEvent {
 /// The log of every roadmap change, appended to by the planner as it runs.
 class Trace {
  public:
-  void phase(Phase p);
+  /// `why`: what ended the phase before, when there is more to say than its work being done.
+  void phase(Phase p, const std::string& why = "");
   void node(const RoadmapRef& roadmap, int id, const Pose2& q, NodeKind kind);
   void edge(const RoadmapRef& roadmap, int id, int a, int b, const std::string& word,
             double length);
@@ -70,6 +71,10 @@ class Trace {
                const PlanarPath& walk);
   void solution(double cost, int regrasps);
   void optimize(const std::string& what, double length);
+  /// Drops the events from `size` on (changes that were taken back).
+  void truncate(std::size_t size) {
+    if (size < events_.size()) events_.resize(size);
+  }
 
   const std::vector<TraceEvent>& events() const { return events_; }
   std::size_t size() const { return events_.size(); }

@@ -218,6 +218,7 @@ TraceEvent readEvent(const JsonReader& r, int grasps, RoadmapCounts& counts) {
   switch (e.type) {
     case TraceEvent::Type::Phase:
       e.phase = readPhase(r.at("phase"));
+      if (r.has("text")) e.text = r.at("text").string();
       break;
     case TraceEvent::Type::Node: {
       e.roadmap = readRoadmap(r.at("roadmap"), grasps);
@@ -277,6 +278,7 @@ Json traceEventToJson(const TraceEvent& e) {
   switch (e.type) {
     case TraceEvent::Type::Phase:
       j["phase"] = phaseName(e.phase);
+      if (!e.text.empty()) j["text"] = e.text;
       break;
     case TraceEvent::Type::Node:
       j["roadmap"] = e.roadmap.name();

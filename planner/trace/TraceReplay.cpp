@@ -162,7 +162,8 @@ std::string describeEvent(const TraceEvent& e) {
   switch (e.type) {
     case TraceEvent::Type::Phase:
       if (e.phase == Phase::Done) return "planning done";
-      return std::string("phase ") + phaseName(e.phase) + " begins";
+      return std::string("phase ") + phaseName(e.phase) + " begins" +
+             (e.text.empty() ? "" : " (" + e.text + ")");
     case TraceEvent::Type::Node:
       return "node " + std::to_string(e.id) + " added to " + e.roadmap.name() + " roadmap at " +
              pose(e.q) + ": " + nodeKindName(e.kind);

@@ -108,6 +108,14 @@ expect 1 "validate a failed plan" -- "$pivot" validate scenes/unreachable.json "
 expect 2 "plan bad scene" -- "$pivot" plan "$tmp/bad.json" --quiet
 contains "plan bad scene message" "$err" "object.size[1]: must be > 0"
 expect 2 "plan unknown method" -- "$pivot" plan scenes/open_room.json --planner astar
+contains "unknown method lists the methods" "$err" "the planners are full, paper, diffusion-only, prm-only"
+expect 0 "planner list" -- "$pivot" plan --planner list
+contains "planner list: paper" "$out" "paper: the paper's method"
+contains "planner list: additions" "$out" "drop-regrasps: "
+expect 2 "plan unknown addition" -- "$pivot" plan scenes/open_room.json --without gap-crossings,teleport
+contains "unknown addition message" "$err" "unknown addition 'teleport'"
+expect 0 "plan without two additions" -- "$pivot" plan scenes/open_room.json --without walk-round,drop-regrasps --out "$tmp/w.json" --quiet
+contains "plan records the additions off" "$(cat "$tmp/w.json")" '"walk-round"'
 expect 2 "plan unwritable output" -- "$pivot" plan scenes/open_room.json --out "$tmp/no/such/dir/p.json" --quiet
 contains "unwritable message" "$err" "cannot write"
 expect 0 "plan prm-only" -- "$pivot" plan scenes/open_room.json --planner prm-only --out "$tmp/prm.json" --quiet
@@ -120,6 +128,12 @@ contains "bench json" "$(cat "$tmp/bench.json")" '"format": "pivot-bench/1"'
 contains "ompl log header" "$(head -n 2 "$tmp/bench.log")" "Experiment pivot"
 contains "ompl log planners" "$(cat "$tmp/bench.log")" "2 planners"
 [ "$(grep -c '^\.$' "$tmp/bench.log")" = 2 ] || fail "ompl log: one '.' line per planner"
+
+expect 0 "bench ablation" -- "$pivot" bench scenes/open_room.json --runs 1 --ablation --json "$tmp/ablation.json"
+contains "ablation table" "$out" "open_room ablation, 1 runs each"
+contains "ablation row" "$out" "without motion-time"
+contains "ablation json" "$(cat "$tmp/ablation.json")" '"variant": "without search-once"'
+expect 2 "bench ablation of another method" -- "$pivot" bench scenes/open_room.json --ablation --planner paper
 
 # pivot render: a PNG headless (EGL on Mesa), exit 2 for bad input, 3 without an EGL display.
 expect 0 "render" -- "$pivot" render scenes/one_passage.json --size 320x240 --out "$tmp/one.png"

@@ -1,0 +1,90 @@
+#include "regrasp/PlannerSettings.h"
+
+#include <array>
+
+namespace pivot {
+
+namespace {
+
+constexpr std::array kMethods{
+    MethodInfo{PlannerMethod::Full, "full",
+               "visibility PRM, multiplexing, diffusion, with every addition"},
+    MethodInfo{PlannerMethod::Paper, "paper",
+               "the paper's method in its order (Fig. 7), with none of the additions"},
+    MethodInfo{PlannerMethod::DiffusionOnly, "diffusion-only",
+               "no visibility preprocessing: multiplexing and diffusion from start and goal"},
+    MethodInfo{PlannerMethod::PrmOnly, "prm-only",
+               "the roadmaps built from the visibility PRM, no diffusion"},
+};
+
+constexpr std::array kAdditions{
+    AdditionInfo{Addition::GapCrossings, "gap-crossings",
+                 "each gap between obstacles the box fits through is tried as a straight "
+                 "crossing before any random sample"},
+    AdditionInfo{Addition::PassageCrossings, "passage-crossings",
+                 "narrow-place samples are tried as straight crossings (three aligned poses), "
+                 "in the visibility PRM and during diffusion"},
+    AdditionInfo{Addition::TurnedCrossings, "turned-crossings",
+                 "each crossing also goes in with the box turned round, so either face leads"},
+    AdditionInfo{Addition::NarrowSampling, "narrow-sampling",
+                 "half the box samples and diffusion targets come from bridge tests aligned "
+                 "with the nearest wall"},
+    AdditionInfo{Addition::NearGuards, "near-guards",
+                 "visibility is tried only against guards within visibility_radius"},
+    AdditionInfo{Addition::VisibilityCap, "visibility-cap",
+                 "the visibility PRM also ends at visibility_max_nodes guards and connectors, "
+                 "whatever the coverage rule says"},
+    AdditionInfo{Addition::ObjectEdges, "object-edges",
+                 "a new grasp node is first linked to the grasp nodes of its object roadmap "
+                 "neighbours"},
+    AdditionInfo{Addition::WalkRound, "walk-round",
+                 "a regrasp first tries a short walk round the box before the walking roadmap"},
+    AdditionInfo{Addition::SearchOnce, "search-once",
+                 "every object node is multiplexed, critical nodes first, before one search "
+                 "(the paper searches after each)"},
+    AdditionInfo{Addition::DropRegrasps, "drop-regrasps",
+                 "after a path is found, transfers that keep one grasp to a later regrasp "
+                 "place are looked for, and the search runs again"},
+    AdditionInfo{Addition::Reachability, "reachability",
+                 "a quick proof that the box cannot reach the goal ends hopeless runs early"},
+    AdditionInfo{Addition::MotionTime, "motion-time",
+                 "the search weighs seconds of robot motion, grasp changes included (else "
+                 "metres travelled by the box and the walking robot)"},
+};
+static_assert(kAdditions.size() == kAdditionCount);
+
+}  // namespace
+
+std::span<const MethodInfo> plannerMethods() {
+  return kMethods;
+}
+
+const char* methodName(PlannerMethod method) {
+  for (const MethodInfo& m : kMethods)
+    if (m.method == method) return m.name;
+  return "full";
+}
+
+std::optional<PlannerMethod> findMethod(std::string_view name) {
+  for (const MethodInfo& m : kMethods)
+    if (name == m.name) return m.method;
+  return std::nullopt;
+}
+
+std::span<const AdditionInfo> plannerAdditions() {
+  return kAdditions;
+}
+
+const char* additionName(Addition addition) {
+  for (const AdditionInfo& a : kAdditions)
+    if (a.addition == addition) return a.name;
+  return "";
+}
+
+std::optional<Addition> findAddition(std::string_view name) {
+  for (const AdditionInfo& a : kAdditions)
+    if (name == a.name) return a.addition;
+  return std::nullopt;
+}
+
+}  // namespace pivot
