@@ -89,6 +89,15 @@ target_include_directories(pivot_oracle_tests PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(pivot_oracle_tests PRIVATE pivot_planner ${OMPL_LIBRARIES} GTest::gtest_main)
 gtest_discover_tests(pivot_oracle_tests DISCOVERY_TIMEOUT 60)
 
+# The box path of our plans against the shortest OMPL's RRT* finds for the box alone (a lower
+# bound), for docs/benchmarks.md; the smoke test gives it 2 s and 2 plans.
+add_executable(pivot_box_path_oracle oracle/BoxPathLowerBound.cpp)
+target_include_directories(pivot_box_path_oracle PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(pivot_box_path_oracle PRIVATE pivot_planner ${OMPL_LIBRARIES})
+add_test(NAME box_path_oracle_smoke
+  COMMAND pivot_box_path_oracle 2 2 ${PROJECT_SOURCE_DIR}/scenes/open_room.json)
+set_tests_properties(box_path_oracle_smoke PROPERTIES PASS_REGULAR_EXPRESSION "open_room: box alone \\(RRT\\*, 2 s\\) [0-9]")
+
 # Our robot kinematics against orocos KDL on the URDFs read by kdl_parser. kdl_parser's CMake
 # package pulls in ROS (rosconsole, pluginlib, ament's Python), so its library is found directly.
 find_package(orocos_kdl REQUIRED)
