@@ -10,17 +10,11 @@ namespace pivot::app {
 
 namespace {
 
-std::string methodNames() {
+// "a, b, c" of a registry's names.
+template <typename Entries>
+std::string joinedNames(const Entries& entries) {
   std::string names;
-  for (const MethodInfo& m : plannerMethods())
-    names += (names.empty() ? "" : ", ") + std::string(m.name);
-  return names;
-}
-
-std::string additionNames() {
-  std::string names;
-  for (const AdditionInfo& a : plannerAdditions())
-    names += (names.empty() ? "" : ", ") + std::string(a.name);
+  for (const auto& e : entries) names += (names.empty() ? "" : ", ") + std::string(e.name);
   return names;
 }
 
@@ -35,18 +29,6 @@ void printPlanners(std::ostream& out) {
 
 }  // namespace
 
-std::bitset<kAdditionCount> parseWithout(const std::vector<std::string>& names) {
-  std::bitset<kAdditionCount> without;
-  for (const std::string& name : names) {
-    const auto a = findAddition(name);
-    if (!a)
-      throw CLI::ValidationError("--without", "unknown addition '" + name.substr(0, 40) +
-                                                  "'; the additions are " + additionNames());
-    without.set(static_cast<std::size_t>(*a));
-  }
-  return without;
-}
-
 void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
   if (withSeed)
     app.add_option("--seed", seed, "random seed (default: the scene's planner.seed)")
@@ -55,7 +37,8 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
                  "seconds (default: the scene's planner.time_limit_s)")
       ->check(positiveUpTo(86400.0));
   app.add_option("--planner", method,
-                 "planning method: " + methodNames() + "; 'list' describes them and the additions")
+                 "planning method: " + joinedNames(plannerMethods()) +
+                     "; 'list' describes them and the additions")
       ->each([](const std::string& name) {
         if (name != "list") return;
         printPlanners(std::cout);
@@ -65,18 +48,19 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
           [](std::string& name) -> std::string {
             if (name == "list" || findMethod(name)) return "";
             return "unknown planner '" + name.substr(0, 40) + "'; the planners are " +
-                   methodNames() + " (--planner list describes them)";
+                   joinedNames(plannerMethods()) + " (--planner list describes them)";
           },
           "METHOD"))
       ->capture_default_str();
   app.add_option("--without", without,
-                 "turn off additions of the full method, comma separated: " + additionNames())
+                 "turn off additions of the full method, comma separated: " +
+                     joinedNames(plannerAdditions()))
       ->delimiter(',')
       ->check(CLI::Validator(
           [](std::string& name) -> std::string {
             if (findAddition(name)) return "";
             return "unknown addition '" + name.substr(0, 40) + "'; the additions are " +
-                   additionNames();
+                   joinedNames(plannerAdditions());
           },
           "ADDITION"));
   app.add_flag("--no-optimize", no_optimize, "skip path optimization");
@@ -93,7 +77,8 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
 RegraspSettings PlannerOptions::settingsFor(const Scene& scene) const {
   RegraspSettings s;
   s.method = findMethod(method).value_or(PlannerMethod::Full);
-  s.without = parseWithout(without);
+  for (const std::string& name : without)  // names checked when parsed
+    if (const auto a = findAddition(name)) s.without.set(static_cast<std::size_t>(*a));
   s.seed = seed.value_or(scene.planner.seed);
   s.time_limit_s = time_limit_s.value_or(scene.planner.time_limit_s);
   s.optimize = !no_optimize;

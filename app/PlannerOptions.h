@@ -29,8 +29,4 @@ struct PlannerOptions {
   RegraspSettings settingsFor(const Scene& scene) const;
 };
 
-/// The additions named (as `--without` takes them); throws CLI::ValidationError on an unknown
-/// name.
-std::bitset<kAdditionCount> parseWithout(const std::vector<std::string>& names);
-
 }  // namespace pivot::app

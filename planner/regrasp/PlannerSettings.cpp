@@ -53,6 +53,14 @@ constexpr std::array kAdditions{
 };
 static_assert(kAdditions.size() == kAdditionCount);
 
+// The first entry of a registry that `match` accepts, or nullptr.
+template <typename Entries, typename Match>
+const auto* entryWhere(const Entries& entries, Match match) {
+  for (const auto& e : entries)
+    if (match(e)) return &e;
+  return static_cast<const typename Entries::value_type*>(nullptr);
+}
+
 }  // namespace
 
 std::span<const MethodInfo> plannerMethods() {
@@ -60,15 +68,13 @@ std::span<const MethodInfo> plannerMethods() {
 }
 
 const char* methodName(PlannerMethod method) {
-  for (const MethodInfo& m : kMethods)
-    if (m.method == method) return m.name;
-  return "full";
+  const auto* m = entryWhere(kMethods, [&](const MethodInfo& e) { return e.method == method; });
+  return m ? m->name : "full";
 }
 
 std::optional<PlannerMethod> findMethod(std::string_view name) {
-  for (const MethodInfo& m : kMethods)
-    if (name == m.name) return m.method;
-  return std::nullopt;
+  const auto* m = entryWhere(kMethods, [&](const MethodInfo& e) { return name == e.name; });
+  return m ? std::optional(m->method) : std::nullopt;
 }
 
 std::span<const AdditionInfo> plannerAdditions() {
@@ -76,15 +82,14 @@ std::span<const AdditionInfo> plannerAdditions() {
 }
 
 const char* additionName(Addition addition) {
-  for (const AdditionInfo& a : kAdditions)
-    if (a.addition == addition) return a.name;
-  return "";
+  const auto* a =
+      entryWhere(kAdditions, [&](const AdditionInfo& e) { return e.addition == addition; });
+  return a ? a->name : "";
 }
 
 std::optional<Addition> findAddition(std::string_view name) {
-  for (const AdditionInfo& a : kAdditions)
-    if (name == a.name) return a.addition;
-  return std::nullopt;
+  const auto* a = entryWhere(kAdditions, [&](const AdditionInfo& e) { return name == e.name; });
+  return a ? std::optional(a->addition) : std::nullopt;
 }
 
 }  // namespace pivot
