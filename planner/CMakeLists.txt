@@ -34,6 +34,7 @@ add_library(pivot_planner
   regrasp/PlanExtraction.cpp
   regrasp/Reachability.cpp
   regrasp/TransferConnect.cpp
+  regrasp/WalkRound.cpp
   regrasp/RegraspPlanner.cpp
   optimize/PlanOptimizer.cpp
   optimize/PlanningRun.cpp

@@ -6,6 +6,8 @@
 #include "collision/Assembly.h"
 #include "plan/PlanValidator.h"
 #include "regrasp/PlanExtraction.h"
+#include "regrasp/TransferConnect.h"
+#include "regrasp/WalkRound.h"
 #include "steering/ReedsShepp.h"
 #include "steering/WalkingSteering.h"
 
@@ -15,7 +17,19 @@ namespace {
 
 // Where a transfer keeping its grasp past a regrasp may leave the old one: m back from its end.
 constexpr double kLeaveBack[] = {0.0, 0.5, 1.0, 2.0};
-constexpr double kMinSaving = 1.0;  ///< s of motion a removed regrasp must save
+constexpr double kMinSaving = 1.0;  ///< s of motion a change of regrasps or transfers must save
+// Planning a transfer again: RRT-Connect attempts of its grasp, the shortest kept.
+constexpr int kReplanAttempts = 3;
+constexpr int kReplanIterations = 150;
+constexpr double kReplanMargin = 2.0;  ///< m around the transfer's two ends
+// Where a regrasp may move: m along the box path, before or after it.
+constexpr double kMoveAlong[] = {0.25, 0.5, 1.0, 1.5, 2.0};
+
+bool regraspBetweenTransfers(const std::vector<PlanSegment>& segs, std::size_t k) {
+  return k >= 1 && k + 1 < segs.size() && segs[k].type == PlanSegment::Type::Transit &&
+         segs[k - 1].type == PlanSegment::Type::Transfer &&
+         segs[k + 1].type == PlanSegment::Type::Transfer;
+}
 
 // Cumulative length along a segment's moving frame (edge frame or walking robot).
 std::vector<double> cumulative(const PlanSegment& seg, double turnCost) {
@@ -51,25 +65,10 @@ class Optimizer {
   OptimizeReport run(Plan& plan) {
     report_.length_before = planLength(plan);
     mergeRegrasps(plan);
-    // Removed regrasps are checked with the plan validator together: when they fail it, the
-    // plan goes on without them.
-    const Plan before = plan;
-    const OptimizeReport counts = report_;
-    const std::size_t events = trace_ ? trace_->size() : 0;
-    if (settings_.drop_regrasps) dropRegrasps(plan);
-    if (report_.dropped_regrasps > 0 && !validatePlan(scene_, world_, plan).valid()) {
-      plan = before;
-      report_ = counts;
-      if (trace_) trace_->truncate(events);
-    }
-    for (std::size_t i = 0; i < plan.segments.size(); ++i) {
-      PlanSegment& seg = plan.segments[i];
-      if (seg.type == PlanSegment::Type::Transfer) {
-        shortcutTransfer(plan, static_cast<int>(i));
-      } else {
-        shortcutTransit(plan, static_cast<int>(i));
-      }
-    }
+    if (settings_.drop_regrasps) stage(plan, [this](Plan& p) { return dropRegrasps(p); });
+    if (settings_.move_regrasps) stage(plan, [this](Plan& p) { return moveRegrasps(p); });
+    for (std::size_t i = 0; i < plan.segments.size(); ++i) shortcut(plan, i);
+    if (settings_.replan_transfers) stage(plan, [this](Plan& p) { return replanTransfers(p); });
     report_.length_after = planLength(plan);
     return report_;
   }
@@ -77,6 +76,25 @@ class Optimizer {
  private:
   void note(const Plan& plan, const std::string& what) {
     if (trace_) trace_->optimize(what, planLength(plan));
+  }
+
+  // One kind of change over the whole plan (`change` returns how many it made), checked with
+  // the plan validator together: when they fail it, the plan, the counts and the trace go back
+  // to before them.
+  template <typename Change>
+  void stage(Plan& plan, Change change) {
+    const Plan before = plan;
+    const OptimizeReport counts = report_;
+    const std::size_t events = trace_ ? trace_->size() : 0;
+    if (change(plan) > 0 && !validatePlan(scene_, world_, plan).valid()) {
+      plan = before;
+      report_ = counts;
+      if (trace_) trace_->truncate(events);
+    }
+  }
+
+  double motionSeconds(const Plan& plan) const {
+    return planMotionSeconds(plan, settings_.motion_time);
   }
 
   // Tries to replace samples i..j of a transfer by a direct Reeds-Shepp path of the edge frame.
@@ -113,12 +131,10 @@ class Optimizer {
     return true;
   }
 
+  // Random shortcuts of one segment by `attempt`, the whole segment first; how many held.
   template <typename Try>
-  void shortcut(Plan& plan, int index, double turnCost, const char* kind, Try attempt) {
-    PlanSegment& seg = plan.segments[static_cast<std::size_t>(index)];
-    const double before = segmentLength(seg, turnCost);
+  int shortcutSamples(PlanSegment& seg, double turnCost, Try attempt) {
     int accepted = 0;
-    // The whole segment first, then random pairs of samples.
     for (int a = -1; a < settings_.shortcut_attempts && seg.samples.size() > 2; ++a) {
       const std::vector<double> c = cumulative(seg, turnCost);
       const std::size_t n = seg.samples.size();
@@ -131,26 +147,36 @@ class Optimizer {
       }
       if (attempt(seg, i, j, c)) ++accepted;
     }
+    return accepted;
+  }
+
+  int shortcutTransfer(PlanSegment& seg) {
+    return shortcutSamples(
+        seg, 0.0,
+        [this](PlanSegment& s, std::size_t i, std::size_t j, const std::vector<double>& c) {
+          return tryTransfer(s, i, j, c);
+        });
+  }
+
+  int shortcutTransit(PlanSegment& seg) {
+    return shortcutSamples(seg, 0.3,
+                           [this](PlanSegment& s, std::size_t i, std::size_t j,
+                                  const std::vector<double>& c) { return tryTransit(s, i, j, c); });
+  }
+
+  void shortcut(Plan& plan, std::size_t index) {
+    PlanSegment& seg = plan.segments[index];
+    const bool transfer = seg.type == PlanSegment::Type::Transfer;
+    const double turnCost = transfer ? 0.0 : 0.3;
+    const double before = segmentLength(seg, turnCost);
+    const int accepted = transfer ? shortcutTransfer(seg) : shortcutTransit(seg);
     if (accepted == 0) return;
     report_.shortcuts += accepted;
     char buf[128];
-    std::snprintf(buf, sizeof buf, "shortcut %s %d: %.3f m -> %.3f m (%d shortcuts)", kind, index,
-                  before, segmentLength(seg, turnCost), accepted);
+    std::snprintf(buf, sizeof buf, "shortcut %s %zu: %.3f m -> %.3f m (%d shortcuts)",
+                  transfer ? "transfer" : "transit", index, before, segmentLength(seg, turnCost),
+                  accepted);
     note(plan, buf);
-  }
-
-  void shortcutTransfer(Plan& plan, int index) {
-    shortcut(plan, index, 0.0, "transfer",
-             [this](PlanSegment& s, std::size_t i, std::size_t j, const std::vector<double>& c) {
-               return tryTransfer(s, i, j, c);
-             });
-  }
-
-  void shortcutTransit(Plan& plan, int index) {
-    shortcut(plan, index, 0.3, "transit",
-             [this](PlanSegment& s, std::size_t i, std::size_t j, const std::vector<double>& c) {
-               return tryTransit(s, i, j, c);
-             });
   }
 
   bool validTransfer(int grasp, const PlanarPath& edgePath) const {
@@ -224,18 +250,16 @@ class Optimizer {
   // A regrasp between two transfers where the grasp held before could carry the box on to
   // the second transfer's end: a Reeds-Shepp transfer from near the regrasp, and the walk
   // after it (if any) starting from that grasp.
-  void dropRegrasps(Plan& plan) {
+  int dropRegrasps(Plan& plan) {
     std::vector<PlanSegment>& segs = plan.segments;
+    int dropped = 0;
     for (std::size_t k = 1; k + 1 < segs.size(); ++k) {
-      if (segs[k].type != PlanSegment::Type::Transit ||
-          segs[k - 1].type != PlanSegment::Type::Transfer ||
-          segs[k + 1].type != PlanSegment::Type::Transfer)
-        continue;
+      if (!regraspBetweenTransfers(segs, k)) continue;
       const PlanSegment& a = segs[k - 1];
       const PlanSegment& b = segs[k + 1];
       const std::vector<double> c = cumulative(a, 0.0);
       const PlanSample end = held(b.samples.back().object, a.grasp);
-      const double before = planMotionSeconds(plan, settings_.motion_time);
+      const double before = motionSeconds(plan);
       for (double back : kLeaveBack) {
         const std::size_t j = sampleBack(c, back);
         if (j == 0) continue;
@@ -256,9 +280,10 @@ class Optimizer {
         }
         cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(k),
                  cs.begin() + static_cast<std::ptrdiff_t>(k) + 2);
-        const double after = planMotionSeconds(candidate, settings_.motion_time);
+        const double after = motionSeconds(candidate);
         if (after > before - kMinSaving) continue;
         plan = std::move(candidate);
+        ++dropped;
         ++report_.dropped_regrasps;
         char buf[128];
         std::snprintf(buf, sizeof buf, "removed regrasp %zu: %.0f s -> %.0f s of motion", k, before,
@@ -268,6 +293,159 @@ class Optimizer {
         break;
       }
     }
+    return dropped;
+  }
+
+  // The Reeds-Shepp path of grasp g's supporting edge along a TransferConnect chain.
+  PlanarPath chainPath(int g, const TransferConnect::Chain& chain) const {
+    std::vector<Pose2> edges;
+    for (const Pose2& box : chain.boxes) edges.push_back(edgePoseForGrasp(scene_, box, g));
+    PlanarPath path(edges.front(), scene_.planner.turning_radius);
+    for (std::size_t i = 0; i + 1 < edges.size(); ++i)
+      path.appendPath(chain.forward[i] ? rs_.path(edges[i], edges[i + 1])
+                                       : rs_.path(edges[i + 1], edges[i]).reversed());
+    return path;
+  }
+
+  // Each transfer planned again from its first box pose to its last, with its grasp, and
+  // shortcut: the roadmaps' way may wind where a new tree finds a shorter one. Kept when it
+  // saves motion over the transfer as shortcut already.
+  int replanTransfers(Plan& plan) {
+    int replanned = 0;
+    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      const PlanSegment& seg = plan.segments[k];
+      if (seg.type != PlanSegment::Type::Transfer || seg.samples.size() < 3) continue;
+      // No path between the ends is shorter than the free Reeds-Shepp one, nor turns less than
+      // from the first heading to the last: skip the transfers that could not save a second.
+      const Pose2& first = *seg.samples.front().edge;
+      const Pose2& last = *seg.samples.back().edge;
+      const MotionTimeModel& model = settings_.motion_time;
+      const double length = segmentLength(seg, 0.0);
+      const double turning = segmentLength(seg, 1.0) - length;
+      const double spare = model.carry_s_per_m * (length - rs_.path(first, last).length()) +
+                           model.carry_s_per_rad * (turning - angleDistance(first, last));
+      if (spare < kMinSaving) continue;
+      const TransferConnect connect(scene_, validator_, rs_, seg.grasp);
+      std::optional<PlanarPath> best;
+      for (int attempt = 0; attempt < kReplanAttempts; ++attempt) {
+        const auto chain = connect.connect(seg.samples.front().object, seg.samples.back().object,
+                                           rng_, kReplanIterations, kReplanMargin);
+        if (!chain) continue;
+        PlanarPath path = chainPath(seg.grasp, *chain);
+        if (!best || path.length() < best->length()) best = std::move(path);
+      }
+      if (!best || best->length() >= length) continue;
+      Plan candidate = plan;
+      PlanSegment& again = candidate.segments[k];
+      again = joinedTransfer(seg.grasp, *best, seg.samples.front(), seg.samples.back());
+      shortcutTransfer(again);
+      const double before = motionSeconds(plan), after = motionSeconds(candidate);
+      if (after > before - kMinSaving) continue;
+      plan = std::move(candidate);
+      ++replanned;
+      ++report_.replanned_transfers;
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "planned transfer %zu again: %.3f m -> %.3f m", k, length,
+                    segmentLength(plan.segments[k], 0.0));
+      note(plan, buf);
+    }
+    return replanned;
+  }
+
+  // The walk of a regrasp moved to where the box stands at `box`: round the box, or the old
+  // walk's middle joined to the new ends.
+  std::optional<PlanSegment> walkAt(const PlanSegment& old, const Pose2& box, int from,
+                                    int to) const {
+    const PrismPart standing = objectPrismAt(scene_, box);
+    const auto round = walkRoundBox(scene_, validator_, walking_, box, from, to, standing);
+    if (!round) return rewalk(old, box, from, to);
+    PlanSegment seg = sampleTransit(box, from, to, *round);
+    seg.samples.front().robot = robotPoseForGrasp(scene_, box, from);
+    seg.samples.back().robot = robotPoseForGrasp(scene_, box, to);
+    return seg;
+  }
+
+  // Regrasp k moved `d` m back along the transfer before it: the grasp taken there carries the
+  // box to where the old one was taken.
+  std::optional<Plan> regraspEarlier(const Plan& plan, std::size_t k, double d) const {
+    const PlanSegment& a = plan.segments[k - 1];
+    const PlanSegment& b = plan.segments[k + 1];
+    const std::vector<double> c = cumulative(a, 0.0);
+    if (c.back() < d) return std::nullopt;
+    const std::size_t i = sampleBack(c, d);
+    if (i == 0) return std::nullopt;
+    const Pose2 box = a.samples[i].object;
+    const PlanSample take = held(box, b.grasp);
+    const PlanarPath carry = rs_.path(*take.edge, *b.samples.front().edge);
+    if (!validTransfer(b.grasp, carry)) return std::nullopt;
+    std::optional<PlanSegment> walk = walkAt(plan.segments[k], box, a.grasp, b.grasp);
+    if (!walk) return std::nullopt;
+    Plan out = plan;
+    out.segments[k - 1].samples.resize(i + 1);
+    PlanSegment second = joinedTransfer(b.grasp, carry, take, b.samples.front());
+    second.samples.insert(second.samples.end(), b.samples.begin() + 1, b.samples.end());
+    out.segments[k] = std::move(*walk);
+    out.segments[k + 1] = std::move(second);
+    return out;
+  }
+
+  // Regrasp k moved `d` m on along the transfer after it: the grasp let go carries the box on
+  // to there.
+  std::optional<Plan> regraspLater(const Plan& plan, std::size_t k, double d) const {
+    const PlanSegment& a = plan.segments[k - 1];
+    const PlanSegment& b = plan.segments[k + 1];
+    const std::vector<double> c = cumulative(b, 0.0);
+    std::size_t j = 0;
+    while (j < c.size() && c[j] < d) ++j;
+    if (j + 1 >= b.samples.size()) return std::nullopt;
+    const Pose2 box = b.samples[j].object;
+    const PlanSample let = held(box, a.grasp);
+    const PlanarPath carry = rs_.path(*a.samples.back().edge, *let.edge);
+    if (!validTransfer(a.grasp, carry)) return std::nullopt;
+    std::optional<PlanSegment> walk = walkAt(plan.segments[k], box, a.grasp, b.grasp);
+    if (!walk) return std::nullopt;
+    Plan out = plan;
+    const PlanSegment more = joinedTransfer(a.grasp, carry, a.samples.back(), let);
+    std::vector<PlanSample>& first = out.segments[k - 1].samples;
+    first.insert(first.end(), more.samples.begin() + 1, more.samples.end());
+    out.segments[k] = std::move(*walk);
+    std::vector<PlanSample>& second = out.segments[k + 1].samples;
+    second.erase(second.begin(), second.begin() + static_cast<std::ptrdiff_t>(j));
+    return out;
+  }
+
+  // Each regrasp between two transfers moved up to 2 m along the box path, to where the whole
+  // plan takes least motion: the search placed it at a roadmap node, the walk round the box
+  // may be shorter a little before or after.
+  int moveRegrasps(Plan& plan) {
+    int moved = 0;
+    for (std::size_t k = 1; k + 1 < plan.segments.size(); ++k) {
+      if (!regraspBetweenTransfers(plan.segments, k)) continue;
+      const double before = motionSeconds(plan);
+      double bestSeconds = before - kMinSaving, shift = 0.0;
+      std::optional<Plan> best;
+      for (double d : kMoveAlong) {
+        for (double sign : {-1.0, 1.0}) {
+          std::optional<Plan> candidate =
+              sign < 0 ? regraspEarlier(plan, k, d) : regraspLater(plan, k, d);
+          if (!candidate) continue;
+          const double seconds = motionSeconds(*candidate);
+          if (seconds >= bestSeconds) continue;
+          bestSeconds = seconds;
+          shift = sign * d;
+          best = std::move(candidate);
+        }
+      }
+      if (!best) continue;
+      plan = std::move(*best);
+      ++moved;
+      ++report_.moved_regrasps;
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "moved regrasp %zu %.2f m %s: %.0f s -> %.0f s of motion", k,
+                    std::abs(shift), shift < 0 ? "back" : "on", before, bestSeconds);
+      note(plan, buf);
+    }
+    return moved;
   }
 
   // A transit back to the grasp it left changes nothing; consecutive transits are one walk.

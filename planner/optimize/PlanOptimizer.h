@@ -17,6 +17,10 @@ struct OptimizeSettings {
   double clearance = 0.01;     ///< kept from the obstacles by shortcuts, m (as the planner's)
   /// Regrasps between two transfers are removed where the grasp before can carry on.
   bool drop_regrasps = true;
+  /// Each transfer is planned again between its ends, kept when shorter.
+  bool replan_transfers = true;
+  /// Each regrasp is moved along the box path to where the plan takes least motion.
+  bool move_regrasps = true;
   /// What removing a regrasp must save: seconds of robot motion.
   MotionTimeModel motion_time;
 };
@@ -27,6 +31,8 @@ struct OptimizeReport {
   int shortcuts = 0;
   int merged_regrasps = 0;
   int dropped_regrasps = 0;    ///< replaced by a transfer with the grasp held before
+  int replanned_transfers = 0;  ///< replaced by a shorter transfer between the same ends
+  int moved_regrasps = 0;       ///< moved along the box path
   bool kept_original = false;  ///< the optimized plan failed validation and was discarded
 };
 
@@ -36,11 +42,13 @@ double planLength(const Plan& plan);
 
 /// Path optimization (paper VI): merges regrasps that change nothing; removes a regrasp where a
 /// Reeds-Shepp transfer keeping the grasp held before reaches the next transfer's end and saves
-/// robot motion (the walk after it, if any, then starts from that grasp); then shortcuts each
-/// transfer by Reeds-Shepp re-steering of its supporting edge and each transit by walking
-/// steering around the standing box. Every change is validated; the plan only gets shorter, and the
-/// result is checked with the plan validator before it replaces the input. Appends an Optimize
-/// event per accepted change and the final Done phase to `trace`.
+/// robot motion (the walk after it, if any, then starts from that grasp); plans each transfer
+/// again between its ends (RRT-Connect of its grasp) and keeps the shorter; moves each regrasp
+/// up to 2 m along the box path where that saves motion; then shortcuts each transfer by
+/// Reeds-Shepp re-steering of its supporting edge and each transit by walking steering around
+/// the standing box. Every change is validated, and each kind of change is undone when the plan
+/// with it fails the plan validator; the result is checked again before it replaces the input.
+/// Appends an Optimize event per accepted change and the final Done phase to `trace`.
 OptimizeReport optimizePlan(const Scene& scene, const CollisionWorld& world, Plan& plan, Rng& rng,
                             Trace* trace, const OptimizeSettings& settings = {});
 

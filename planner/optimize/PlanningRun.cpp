@@ -21,6 +21,8 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
     optimize.clearance = settings.clearance;
     optimize.motion_time = settings.motion_time;
     optimize.drop_regrasps = settings.uses(Addition::DropRegrasps);
+    optimize.replan_transfers = settings.uses(Addition::ReplanTransfers);
+    optimize.move_regrasps = settings.uses(Addition::MoveRegrasps);
     run.optimization =
         optimizePlan(scene, planner.world(), run.plan, rng, &planner.trace(), optimize);
   } else {
@@ -40,6 +42,8 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
   run.plan.stats["shortcuts"] = run.optimization.shortcuts;
   run.plan.stats["merged_regrasps"] = run.optimization.merged_regrasps;
   run.plan.stats["dropped_regrasps"] = run.optimization.dropped_regrasps;
+  run.plan.stats["replanned_transfers"] = run.optimization.replanned_transfers;
+  run.plan.stats["moved_regrasps"] = run.optimization.moved_regrasps;
   run.plan.stats["motion_time_s"] = planMotionSeconds(run.plan, settings.motion_time);
   return run;
 }

@@ -7,6 +7,7 @@
 #include <queue>
 
 #include "plan/MotionTime.h"
+#include "regrasp/WalkRound.h"
 
 namespace pivot {
 
@@ -104,41 +105,6 @@ void MultiplexedRoadmaps::connectInGrasp(int g, int node, const std::vector<int>
   }
 }
 
-std::optional<PlanarPath> MultiplexedRoadmaps::walkAround(const Pose2& q, int from, int to,
-                                                          const PrismPart& box) const {
-  // Step back from the box to a ring where the robot can turn on the spot, walk round the ring
-  // facing the box in steps of at most an eighth of a turn, and step in to the other grasp.
-  const Pose2& a = scene_->grasps[static_cast<std::size_t>(from)];
-  const Pose2& b = scene_->grasps[static_cast<std::size_t>(to)];
-  const double boxRadius = std::hypot(scene_->object_sx, scene_->object_sy) / 2.0;
-  const double robotRadius = std::hypot(scene_->robot.depth, scene_->robot.width) / 2.0;
-  const double ring =
-      std::max({std::hypot(a.x, a.y), std::hypot(b.x, b.y), boxRadius + robotRadius}) + 0.05;
-  const double start = std::atan2(a.y, a.x), end = std::atan2(b.y, b.x);
-  const double sweep = wrapAngle(end - start);
-  const Assembly walker = walkingAssembly(*scene_);
-  for (double direction : {1.0, -1.0}) {
-    // The short way round first, then the long way.
-    const double turn =
-        direction > 0 ? sweep
-                      : (sweep > 0 ? sweep - 2 * std::numbers::pi : sweep + 2 * std::numbers::pi);
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil(std::abs(turn) / (std::numbers::pi / 4) - 1e-9)));
-    std::vector<Pose2> waypoints{compose(q, a)};
-    for (int k = 0; k <= steps; ++k) {
-      const double phi = start + turn * k / steps;
-      waypoints.push_back(compose(
-          q, {ring * std::cos(phi), ring * std::sin(phi), wrapAngle(phi + std::numbers::pi)}));
-    }
-    waypoints.push_back(compose(q, b));
-    PlanarPath walk(waypoints.front(), walking_->settings().turning_radius);
-    for (std::size_t k = 1; k < waypoints.size(); ++k)
-      walk.appendPath(walking_->linearPath(waypoints[k - 1], waypoints[k]));
-    if (validator_->validate(walker, walk, &box)) return walk;
-  }
-  return std::nullopt;
-}
-
 int MultiplexedRoadmaps::addGraspNode(int g, const Pose2& q, NodeKind kind) {
   const int node = grasp_[static_cast<std::size_t>(g)].addNode(q, kind);
   grids_[static_cast<std::size_t>(g)].insert(node, q.x, q.y);
@@ -187,7 +153,7 @@ bool MultiplexedRoadmaps::linkRegrasp(const GraspNode& a, const GraspNode& b, co
   const int ra = regraspNode_[static_cast<std::size_t>(a.grasp)][static_cast<std::size_t>(a.node)];
   const int rb = regraspNode_[static_cast<std::size_t>(b.grasp)][static_cast<std::size_t>(b.node)];
   std::optional<PlanarPath> walk;
-  if (settings_->uses(Addition::WalkRound)) walk = walkAround(q, a.grasp, b.grasp, box);
+  if (settings_->uses(Addition::WalkRound)) walk = walkRoundBox(*scene_, *validator_, *walking_, q, a.grasp, b.grasp, box);
   if (!walk) {
     if (!always && components_.find(ga) == components_.find(gb)) return false;
     walk = walks_->query(regrasp_.node(ra).q, regrasp_.node(rb).q, box);

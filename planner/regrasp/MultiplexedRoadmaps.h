@@ -100,9 +100,6 @@ class MultiplexedRoadmaps {
                    bool always);
   /// A node of grasp g's roadmap at q, with its regrasp roadmap node; no connections.
   int addGraspNode(int g, const Pose2& q, NodeKind kind);
-  /// A short walk round the box at q from one grasp to another, if it is free.
-  std::optional<PlanarPath> walkAround(const Pose2& q, int from, int to,
-                                       const PrismPart& box) const;
   void connectInGrasp(int g, int node, const std::vector<int>& preferred);
   bool tryEdge(int g, int node, int m);
 

@@ -39,12 +39,16 @@ constexpr std::array kAdditions{
                  "neighbours"},
     AdditionInfo{Addition::WalkRound, "walk-round",
                  "a regrasp first tries a short walk round the box before the walking roadmap"},
-    AdditionInfo{Addition::SearchOnce, "search-once",
-                 "every object node is multiplexed, critical nodes first, before one search "
-                 "(the paper searches after each)"},
     AdditionInfo{Addition::DropRegrasps, "drop-regrasps",
                  "after a path is found, transfers that keep one grasp to a later regrasp "
-                 "place are looked for, and the search runs again"},
+                 "place are looked for, and the search runs again; the optimizer removes a "
+                 "regrasp where the grasp held before can carry on"},
+    AdditionInfo{Addition::ReplanTransfers, "replan-transfers",
+                 "the optimizer plans each transfer again between its ends (RRT-Connect of its "
+                 "grasp) and keeps the shorter"},
+    AdditionInfo{Addition::MoveRegrasps, "move-regrasps",
+                 "the optimizer moves each regrasp up to 2 m along the box path, where the "
+                 "plan then takes less robot motion"},
     AdditionInfo{Addition::Reachability, "reachability",
                  "a quick proof that the box cannot reach the goal ends hopeless runs early"},
     AdditionInfo{Addition::MotionTime, "motion-time",

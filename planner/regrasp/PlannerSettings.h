@@ -39,12 +39,13 @@ enum class Addition {
   VisibilityCap,     ///< the visibility PRM also ends at visibility_max_nodes
   ObjectEdges,       ///< grasp nodes first linked to their object roadmap neighbours
   WalkRound,         ///< a short walk round the box before the walking roadmap is asked
-  SearchOnce,        ///< every object node multiplexed (critical first) before one search
   DropRegrasps,      ///< after a path is found, transfers that keep one grasp further
+  ReplanTransfers,   ///< the optimizer plans each transfer again, keeps the shorter
+  MoveRegrasps,      ///< the optimizer moves each regrasp along the box path
   Reachability,      ///< a quick proof that the box cannot reach the goal
   MotionTime,        ///< the search weighs seconds of motion (else metres travelled)
 };
-inline constexpr int kAdditionCount = 12;
+inline constexpr int kAdditionCount = 13;
 
 struct AdditionInfo {
   Addition addition;

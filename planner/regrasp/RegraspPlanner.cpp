@@ -251,30 +251,20 @@ bool RegraspPlanner::step() {
       if (!prm_->step(rng_)) enter(Phase::Seeding, visibilityEnd());
       return true;
     case Phase::Seeding: {
-      const bool once = settings_.uses(Addition::SearchOnce);
       if (seeded_.empty()) {
         roadmaps_->addStart(scene_->start, startNode_);
         roadmaps_->addGoal(scene_->goal, goalNode_);
         seeded_.assign(static_cast<std::size_t>(prm_->roadmap().nodeCount()), 0);
         domain_.assign(seeded_.size(), std::numeric_limits<double>::infinity());
-        // Critical configurations first: they are where regrasps happen (paper IV).
-        if (once)
-          for (int id : prm_->criticalNodes()) seedOrder_.push_back(id);
-        for (int id = 0; id < prm_->roadmap().nodeCount(); ++id)
-          if (!once || prm_->roadmap().node(id).kind != NodeKind::Critical)
-            seedOrder_.push_back(id);
         return true;
       }
-      if (seedNext_ < seedOrder_.size()) {
-        seedObjectNode(seedOrder_[seedNext_++]);
-        // The paper searches after each object node (Fig. 7, lines 14-19).
-        if (!once) trySolve();
+      // Each object node in the order it was made, and a search after each (the paper's
+      // Fig. 7, lines 14-19): the roadmaps grow only until they hold a path.
+      if (seedNext_ < seeded_.size()) {
+        seedObjectNode(static_cast<int>(seedNext_++));
+        trySolve();
         return !finished_;
       }
-      // Search once every object node is in: the first connection found while seeding tends
-      // to take more regrasps than the whole roadmap needs.
-      trySolve();
-      if (finished_) return false;
       if (settings_.method == PlannerMethod::PrmOnly) {
         finish(PlanStatus::Failed,
                "no path through the roadmaps built from the object roadmap (prm-only runs no "

@@ -92,8 +92,7 @@ class RegraspPlanner {
   bool finished_ = false;
   bool started_ = false;
   int startNode_ = -1, goalNode_ = -1;  ///< in the object roadmap
-  std::vector<int> seedOrder_;          ///< object nodes still to multiplex, in order
-  std::size_t seedNext_ = 0;
+  std::size_t seedNext_ = 0;            ///< the next object node to multiplex
   std::vector<char> seeded_;    ///< per object node
   std::vector<double> domain_;  ///< per object node: dynamic-domain radius
   double diffusionStep_ = 0.0;

@@ -132,7 +132,7 @@ contains "ompl log planners" "$(cat "$tmp/bench.log")" "2 planners"
 expect 0 "bench ablation" -- "$pivot" bench scenes/open_room.json --runs 1 --ablation --json "$tmp/ablation.json"
 contains "ablation table" "$out" "open_room ablation, 1 runs each"
 contains "ablation row" "$out" "without motion-time"
-contains "ablation json" "$(cat "$tmp/ablation.json")" '"variant": "without search-once"'
+contains "ablation json" "$(cat "$tmp/ablation.json")" '"variant": "without walk-round"'
 expect 2 "bench ablation of another method" -- "$pivot" bench scenes/open_room.json --ablation --planner paper
 
 # pivot render: a PNG headless (EGL on Mesa), exit 2 for bad input, 3 without an EGL display.

@@ -62,8 +62,11 @@ TEST(PlannerAdditions, EachSwitchChangesTheTrace) {
   EXPECT_TRUE(full.plan.stats["without"].empty());
   for (const AdditionInfo& a : plannerAdditions()) {
     // Below: reachability acts on unsolvable scenes, and without the cap the visibility phase
-    // of the full method runs for a minute.
-    if (a.addition == Addition::Reachability || a.addition == Addition::VisibilityCap) continue;
+    // of the full method runs for a minute. No regrasp of two_passages can move (each is where
+    // a slot lets the robot reach the box from both sides): PlanOptimizerTest moves one.
+    if (a.addition == Addition::Reachability || a.addition == Addition::VisibilityCap ||
+        a.addition == Addition::MoveRegrasps)
+      continue;
     const Outcome off = plan("two_passages", seed2(without(a.addition)));
     EXPECT_TRUE(off.trace != full.trace) << "without " << a.name;
     EXPECT_EQ(off.plan.stats["without"], Json::array({a.name}));
