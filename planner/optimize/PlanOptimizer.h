@@ -30,10 +30,10 @@ struct OptimizeReport {
   double length_after = 0.0;
   int shortcuts = 0;
   int merged_regrasps = 0;
-  int dropped_regrasps = 0;    ///< replaced by a transfer with the grasp held before
+  int dropped_regrasps = 0;     ///< replaced by a transfer with the grasp held before
   int replanned_transfers = 0;  ///< replaced by a shorter transfer between the same ends
   int moved_regrasps = 0;       ///< moved along the box path
-  bool kept_original = false;  ///< the optimized plan failed validation and was discarded
+  bool kept_original = false;   ///< the optimized plan failed validation and was discarded
 };
 
 /// Total path length of a plan: how far the supporting edges travel during transfers plus how
