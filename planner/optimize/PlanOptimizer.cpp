@@ -17,9 +17,14 @@ namespace {
 
 // Where a transfer keeping its grasp past a regrasp may leave the old one: m back from its end.
 constexpr double kLeaveBack[] = {0.0, 0.5, 1.0, 2.0};
-constexpr double kMinSaving = 1.0;  ///< s of motion a change of regrasps or transfers must save
+// A search for a transfer that removes a regrasp: RRT-Connect extensions, and how far round
+// the two places its random targets go (m).
+constexpr int kConnectIterations = 150;
+constexpr double kConnectMargin = 2.0;
+constexpr double kFollowStep = 0.5;  ///< m between the poses a grasp follows another's way by
+constexpr double kMinSaving = 1.0;   ///< s of motion a change of regrasps or transfers must save
 // Planning a transfer again: RRT-Connect attempts of its grasp, the shortest kept.
-constexpr int kReplanAttempts = 3;
+constexpr int kReplanAttempts = 1;
 constexpr int kReplanIterations = 150;
 constexpr double kReplanMargin = 2.0;  ///< m around the transfer's two ends
 // Where a regrasp may move: m along the box path, before or after it.
@@ -247,51 +252,140 @@ class Optimizer {
     return i;
   }
 
-  // A regrasp between two transfers where the grasp held before could carry the box on to
-  // the second transfer's end: a Reeds-Shepp transfer from near the regrasp, and the walk
-  // after it (if any) starting from that grasp.
+  // How a transfer that removes a regrasp is found, cheapest first.
+  enum class Carry { Direct, Follow, Search };
+
+  // Grasp g carrying the box through the box poses of `samples` (another grasp's transfer):
+  // Reeds-Shepp moves of g's supporting edge between poses about kFollowStep m apart.
+  std::optional<PlanarPath> followPath(int g, const std::vector<PlanSample>& samples) const {
+    std::vector<Pose2> edges{edgePoseForGrasp(scene_, samples.front().object, g)};
+    double run = 0.0;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      run += planarDistance(samples[i - 1].object, samples[i].object);
+      if (run < kFollowStep && i + 1 < samples.size()) continue;
+      edges.push_back(edgePoseForGrasp(scene_, samples[i].object, g));
+      run = 0.0;
+    }
+    PlanarPath path(edges.front(), scene_.planner.turning_radius);
+    for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+      const PlanarPath piece = rs_.path(edges[i], edges[i + 1]);
+      if (!validTransfer(g, piece)) return std::nullopt;
+      path.appendPath(piece);
+    }
+    return path;
+  }
+
+  // A transfer of grasp g from one sample to another: the Reeds-Shepp path of its supporting
+  // edge; or through the box poses of `along`, the other grasp's transfer between the two; or
+  // a TransferConnect chain between the two box poses.
+  std::optional<PlanarPath> carryPath(int g, const PlanSample& from, const PlanSample& to,
+                                      Carry how, const std::vector<PlanSample>& along) {
+    if (how == Carry::Follow) return followPath(g, along);
+    if (how == Carry::Search) {
+      const TransferConnect connect(scene_, validator_, rs_, g);
+      const auto chain =
+          connect.connect(from.object, to.object, rng_, kConnectIterations, kConnectMargin);
+      if (!chain) return std::nullopt;
+      return chainPath(g, *chain);
+    }
+    PlanarPath path = rs_.path(*from.edge, *to.edge);
+    if (!validTransfer(g, path)) return std::nullopt;
+    return path;
+  }
+
+  // Regrasp k removed by the grasp held before it carrying on, from `back` m before the
+  // regrasp to where the transfer after it ends; the walk after that (if any) then starts
+  // from that grasp.
+  std::optional<Plan> keepEarlierGrasp(const Plan& plan, std::size_t k, double back, Carry how) {
+    const PlanSegment& a = plan.segments[k - 1];
+    const PlanSegment& b = plan.segments[k + 1];
+    const std::size_t j = sampleBack(cumulative(a, 0.0), back);
+    if (j == 0) return std::nullopt;
+    const PlanSample end = held(b.samples.back().object, a.grasp);
+    const std::optional<PlanarPath> path = carryPath(a.grasp, a.samples[j], end, how, b.samples);
+    if (!path) return std::nullopt;
+    Plan candidate = plan;
+    std::vector<PlanSegment>& cs = candidate.segments;
+    std::vector<PlanSample>& carried = cs[k - 1].samples;
+    carried.resize(j);
+    const PlanSegment more = joinedTransfer(a.grasp, *path, a.samples[j], end);
+    carried.insert(carried.end(), more.samples.begin(), more.samples.end());
+    if (k + 2 < cs.size()) {
+      std::optional<PlanSegment> walk = rewalk(cs[k + 2], end.object, a.grasp, cs[k + 2].to_grasp);
+      if (!walk) return std::nullopt;
+      cs[k + 2] = std::move(*walk);
+    }
+    cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(k),
+             cs.begin() + static_cast<std::ptrdiff_t>(k) + 2);
+    return candidate;
+  }
+
+  // Regrasp k removed by the grasp taken there carrying the box from where the transfer
+  // before it starts to `on` m into the transfer after it; the walk before that (if any) then
+  // ends at that grasp.
+  std::optional<Plan> keepLaterGrasp(const Plan& plan, std::size_t k, double on, Carry how) {
+    const PlanSegment& a = plan.segments[k - 1];
+    const PlanSegment& b = plan.segments[k + 1];
+    if (k >= 2 && plan.segments[k - 2].type != PlanSegment::Type::Transit) return std::nullopt;
+    const std::vector<double> c = cumulative(b, 0.0);
+    std::size_t i = 0;
+    while (i + 1 < c.size() && c[i] < on) ++i;
+    if (i + 1 >= b.samples.size()) return std::nullopt;
+    const PlanSample first = held(a.samples.front().object, b.grasp);
+    const std::optional<PlanarPath> path = carryPath(b.grasp, first, b.samples[i], how, a.samples);
+    if (!path) return std::nullopt;
+    Plan candidate = plan;
+    std::vector<PlanSegment>& cs = candidate.segments;
+    PlanSegment carried = joinedTransfer(b.grasp, *path, first, b.samples[i]);
+    carried.samples.insert(carried.samples.end(),
+                           b.samples.begin() + static_cast<std::ptrdiff_t>(i) + 1, b.samples.end());
+    cs[k + 1] = std::move(carried);
+    if (k >= 2) {
+      std::optional<PlanSegment> walk =
+          rewalk(cs[k - 2], first.object, cs[k - 2].from_grasp, b.grasp);
+      if (!walk) return std::nullopt;
+      cs[k - 2] = std::move(*walk);
+    }
+    cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(k) - 1,
+             cs.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+    return candidate;
+  }
+
+  // Each regrasp between two transfers removed where one of its two grasps can carry the box
+  // through it and that saves robot motion: Reeds-Shepp transfers from near the regrasp first,
+  // then from the regrasp place itself along the other grasp's way, then a search; the least
+  // motion of the first way that gives any wins.
   int dropRegrasps(Plan& plan) {
-    std::vector<PlanSegment>& segs = plan.segments;
     int dropped = 0;
-    for (std::size_t k = 1; k + 1 < segs.size(); ++k) {
-      if (!regraspBetweenTransfers(segs, k)) continue;
-      const PlanSegment& a = segs[k - 1];
-      const PlanSegment& b = segs[k + 1];
-      const std::vector<double> c = cumulative(a, 0.0);
-      const PlanSample end = held(b.samples.back().object, a.grasp);
+    for (std::size_t k = 1; k + 1 < plan.segments.size(); ++k) {
+      if (!regraspBetweenTransfers(plan.segments, k)) continue;
       const double before = motionSeconds(plan);
-      for (double back : kLeaveBack) {
-        const std::size_t j = sampleBack(c, back);
-        if (j == 0) continue;
-        const PlanarPath path = rs_.path(*a.samples[j].edge, *end.edge);
-        if (!validTransfer(a.grasp, path)) continue;
-        Plan candidate = plan;
-        std::vector<PlanSegment>& cs = candidate.segments;
-        PlanSegment carried = cs[k - 1];
-        carried.samples.resize(j);
-        const PlanSegment more = joinedTransfer(a.grasp, path, a.samples[j], end);
-        carried.samples.insert(carried.samples.end(), more.samples.begin(), more.samples.end());
-        cs[k - 1] = std::move(carried);
-        if (k + 2 < cs.size()) {
-          const std::optional<PlanSegment> walk =
-              rewalk(cs[k + 2], end.object, a.grasp, cs[k + 2].to_grasp);
-          if (!walk) continue;
-          cs[k + 2] = *walk;
+      double bestSeconds = before - kMinSaving;
+      std::optional<Plan> best;
+      for (Carry how : {Carry::Direct, Carry::Follow, Carry::Search}) {
+        for (double d : kLeaveBack) {
+          if (how != Carry::Direct && d > 0.0) break;
+          for (bool earlier : {true, false}) {
+            std::optional<Plan> candidate =
+                earlier ? keepEarlierGrasp(plan, k, d, how) : keepLaterGrasp(plan, k, d, how);
+            if (!candidate) continue;
+            const double seconds = motionSeconds(*candidate);
+            if (seconds >= bestSeconds) continue;
+            bestSeconds = seconds;
+            best = std::move(candidate);
+          }
         }
-        cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(k),
-                 cs.begin() + static_cast<std::ptrdiff_t>(k) + 2);
-        const double after = motionSeconds(candidate);
-        if (after > before - kMinSaving) continue;
-        plan = std::move(candidate);
-        ++dropped;
-        ++report_.dropped_regrasps;
-        char buf[128];
-        std::snprintf(buf, sizeof buf, "removed regrasp %zu: %.0f s -> %.0f s of motion", k, before,
-                      after);
-        note(plan, buf);
-        --k;  // the segment now at k may be another transit
-        break;
+        if (best) break;
       }
+      if (!best) continue;
+      plan = std::move(*best);
+      ++dropped;
+      ++report_.dropped_regrasps;
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "removed regrasp %zu: %.0f s -> %.0f s of motion", k, before,
+                    bestSeconds);
+      note(plan, buf);
+      k = 0;  // the plan is shorter: look again from its start
     }
     return dropped;
   }

@@ -2,6 +2,7 @@
 // with none of them: every switch changes what the planner does, and the trace shows it.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "TestFiles.h"
@@ -52,14 +53,18 @@ TEST(PlannerAdditions, NamesAreUniqueAndFoundAgain) {
 }
 
 TEST(PlannerAdditions, EachSwitchChangesTheTrace) {
-  // Seed 2: the first path found there has a regrasp that dropRegrasps removes.
-  const auto seed2 = [](RegraspSettings s) {
-    s.seed = 2;
+  // Seed 2: the first path found there has a regrasp that dropRegrasps removes. Seed 6: the
+  // optimizer plans a transfer again, shorter.
+  const auto seeded = [](std::uint64_t seed, RegraspSettings s) {
+    s.seed = seed;
     return s;
   };
-  const Outcome full = plan("two_passages", seed2({}));
-  ASSERT_EQ(full.plan.status, PlanStatus::Solved) << full.plan.message;
-  EXPECT_TRUE(full.plan.stats["without"].empty());
+  std::map<std::uint64_t, Outcome> full;
+  for (std::uint64_t seed : {2, 6}) {
+    full[seed] = plan("two_passages", seeded(seed, {}));
+    ASSERT_EQ(full[seed].plan.status, PlanStatus::Solved) << full[seed].plan.message;
+    EXPECT_TRUE(full[seed].plan.stats["without"].empty());
+  }
   for (const AdditionInfo& a : plannerAdditions()) {
     // Below: reachability acts on unsolvable scenes, and without the cap the visibility phase
     // of the full method runs for a minute. No regrasp of two_passages can move (each is where
@@ -67,8 +72,9 @@ TEST(PlannerAdditions, EachSwitchChangesTheTrace) {
     if (a.addition == Addition::Reachability || a.addition == Addition::VisibilityCap ||
         a.addition == Addition::MoveRegrasps)
       continue;
-    const Outcome off = plan("two_passages", seed2(without(a.addition)));
-    EXPECT_TRUE(off.trace != full.trace) << "without " << a.name;
+    const std::uint64_t seed = a.addition == Addition::ReplanTransfers ? 6 : 2;
+    const Outcome off = plan("two_passages", seeded(seed, without(a.addition)));
+    EXPECT_TRUE(off.trace != full[seed].trace) << "without " << a.name;
     EXPECT_EQ(off.plan.stats["without"], Json::array({a.name}));
     if (off.plan.status == PlanStatus::Solved) {
       EXPECT_TRUE(off.valid) << "without " << a.name;
