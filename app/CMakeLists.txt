@@ -13,6 +13,7 @@ add_executable(pivot
   gui/GuiPanels.cpp
   gui/GuiRunners.cpp
   gui/GuiScript.cpp
+  gui/KeyTaps.cpp
   gui/PlannerJob.cpp
   gui/SceneHistory.cpp
   commands/MotionCommand.cpp

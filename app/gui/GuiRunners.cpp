@@ -15,6 +15,7 @@
 #include "GuiApp.h"
 #include "GuiKeys.h"
 #include "GuiScript.h"
+#include "KeyTaps.h"
 #include "render/EglContext.h"
 #include "render/GlfwWindow.h"
 #include "render/ImageCompare.h"
@@ -60,6 +61,7 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
   ImGui_ImplOpenGL3_Init("#version 330 core");
   int status = kOk;
   {
+    KeyTaps taps(window->handle());
     std::unique_ptr<GuiApp> app;
     try {
       app = std::make_unique<GuiApp>(*window, scene);
@@ -69,6 +71,7 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
     }
     auto last = std::chrono::steady_clock::now();
     for (int frame = 0; app && !app->state().quit && (frames <= 0 || frame < frames); ++frame) {
+      taps.beginFrame();
       glfwPollEvents();
       if (window->shouldClose()) {
         glfwSetWindowShouldClose(window->handle(), GLFW_FALSE);

@@ -15,18 +15,15 @@ namespace pivot {
 
 namespace {
 
-// Where a transfer keeping its grasp past a regrasp may leave the old one: m back from its end.
+// Where a transfer that removes a regrasp may leave the one before it (m back from its end) or
+// join the one after it (m into it).
 constexpr double kLeaveBack[] = {0.0, 0.5, 1.0, 2.0};
-// A search for a transfer that removes a regrasp: RRT-Connect extensions, and how far round
-// the two places its random targets go (m).
+// A search for a transfer (one that removes a regrasp, or a transfer planned again):
+// RRT-Connect extensions, and how far round the two places its random targets go (m).
 constexpr int kConnectIterations = 150;
 constexpr double kConnectMargin = 2.0;
 constexpr double kFollowStep = 0.5;  ///< m between the poses a grasp follows another's way by
 constexpr double kMinSaving = 1.0;   ///< s of motion a change of regrasps or transfers must save
-// Planning a transfer again: RRT-Connect attempts of its grasp, the shortest kept.
-constexpr int kReplanAttempts = 1;
-constexpr int kReplanIterations = 150;
-constexpr double kReplanMargin = 2.0;  ///< m around the transfer's two ends
 // Where a regrasp may move: m along the box path, before or after it.
 constexpr double kMoveAlong[] = {0.25, 0.5, 1.0, 1.5, 2.0};
 
@@ -420,18 +417,14 @@ class Optimizer {
                            model.carry_s_per_rad * (turning - angleDistance(first, last));
       if (spare < kMinSaving) continue;
       const TransferConnect connect(scene_, validator_, rs_, seg.grasp);
-      std::optional<PlanarPath> best;
-      for (int attempt = 0; attempt < kReplanAttempts; ++attempt) {
-        const auto chain = connect.connect(seg.samples.front().object, seg.samples.back().object,
-                                           rng_, kReplanIterations, kReplanMargin);
-        if (!chain) continue;
-        PlanarPath path = chainPath(seg.grasp, *chain);
-        if (!best || path.length() < best->length()) best = std::move(path);
-      }
-      if (!best || best->length() >= length) continue;
+      const auto chain = connect.connect(seg.samples.front().object, seg.samples.back().object,
+                                         rng_, kConnectIterations, kConnectMargin);
+      if (!chain) continue;
+      const PlanarPath path = chainPath(seg.grasp, *chain);
+      if (path.length() >= length) continue;
       Plan candidate = plan;
       PlanSegment& again = candidate.segments[k];
-      again = joinedTransfer(seg.grasp, *best, seg.samples.front(), seg.samples.back());
+      again = joinedTransfer(seg.grasp, path, seg.samples.front(), seg.samples.back());
       shortcutTransfer(again);
       const double before = motionSeconds(plan), after = motionSeconds(candidate);
       if (after > before - kMinSaving) continue;

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <GLFW/glfw3.h>
+
+#include <array>
+
+namespace pivot::app {
+
+/// Keeps short key taps. ImGui 1.86 reads keys as state once a frame (io.KeysDown), so a key
+/// pressed and released between two frames never shows as down and its shortcut is lost. This
+/// chains after the GLFW back end's key callback: a key released in the frame it was pressed
+/// stays down for that frame and goes up at the start of the next; further taps of it in the
+/// same frame are replayed one per two frames (down, then up), so each one counts.
+class KeyTaps {
+ public:
+  /// Installs the callback on `window`; call after ImGui_ImplGlfw_InitForOpenGL. One at a time.
+  explicit KeyTaps(GLFWwindow* window);
+  ~KeyTaps();
+  KeyTaps(const KeyTaps&) = delete;
+  KeyTaps& operator=(const KeyTaps&) = delete;
+
+  /// Call before glfwPollEvents each frame: lets go of the taps shown last frame, presses the
+  /// keys whose press had to wait a frame, and the next replayed tap of each key.
+  void beginFrame();
+
+ private:
+  static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+  void key(int key, int action);
+
+  /// What ImGui is shown of one key this frame, besides the back end's KeysDown.
+  struct Key {
+    bool pressedThisFrame = false;  ///< went down during this frame's events
+    bool tap = false;               ///< released already, but shown down this frame
+    bool mustStayUp = false;        ///< let go at this frame's start: shown up this frame
+    bool pressNext = false;         ///< pressed while it had to stay up: shown next frame
+    int queued = 0;                 ///< further taps, one shown per two frames
+  };
+  static constexpr int kKeys = 512;  ///< ImGuiIO::KeysDown's size in ImGui 1.86
+  GLFWwindow* window_;
+  GLFWkeyfun backend_ = nullptr;
+  std::array<Key, kKeys> keys_{};
+};
+
+}  // namespace pivot::app
