@@ -153,7 +153,8 @@ bool MultiplexedRoadmaps::linkRegrasp(const GraspNode& a, const GraspNode& b, co
   const int ra = regraspNode_[static_cast<std::size_t>(a.grasp)][static_cast<std::size_t>(a.node)];
   const int rb = regraspNode_[static_cast<std::size_t>(b.grasp)][static_cast<std::size_t>(b.node)];
   std::optional<PlanarPath> walk;
-  if (settings_->uses(Addition::WalkRound)) walk = walkRoundBox(*scene_, *validator_, *walking_, q, a.grasp, b.grasp, box);
+  if (settings_->uses(Addition::WalkRound))
+    walk = walkRoundBox(*scene_, *validator_, *walking_, q, a.grasp, b.grasp, box);
   if (!walk) {
     if (!always && components_.find(ga) == components_.find(gb)) return false;
     walk = walks_->query(regrasp_.node(ra).q, regrasp_.node(rb).q, box);

@@ -42,7 +42,7 @@ constexpr std::array kAdditions{
     AdditionInfo{Addition::DropRegrasps, "drop-regrasps",
                  "after a path is found, transfers that keep one grasp to a later regrasp "
                  "place are looked for, and the search runs again; the optimizer removes a "
-                 "regrasp where the grasp held before can carry on"},
+                 "regrasp where one of its two grasps can carry the box through it"},
     AdditionInfo{Addition::ReplanTransfers, "replan-transfers",
                  "the optimizer plans each transfer again between its ends (RRT-Connect of its "
                  "grasp) and keeps the shorter"},

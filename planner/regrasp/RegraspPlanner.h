@@ -93,8 +93,8 @@ class RegraspPlanner {
   bool started_ = false;
   int startNode_ = -1, goalNode_ = -1;  ///< in the object roadmap
   std::size_t seedNext_ = 0;            ///< the next object node to multiplex
-  std::vector<char> seeded_;    ///< per object node
-  std::vector<double> domain_;  ///< per object node: dynamic-domain radius
+  std::vector<char> seeded_;            ///< per object node
+  std::vector<double> domain_;          ///< per object node: dynamic-domain radius
   double diffusionStep_ = 0.0;
   int diffusionNodes_ = 0;
   int walkFailures_ = 0;
