@@ -154,6 +154,21 @@ void GuiApp::afterChange() {
 }
 
 void GuiApp::startPlanning() {
+  // A scene `pivot check` refuses is not planned: the planner would fail on it for a reason
+  // further down (no free grasp, unreachable) and hide the one that matters.
+  const auto error = std::find_if(state_.problems.begin(), state_.problems.end(),
+                                  [](const SceneProblem& p) { return p.error; });
+  if (!state_.worldError.empty() || error != state_.problems.end()) {
+    const auto errors = std::count_if(state_.problems.begin(), state_.problems.end(),
+                                      [](const SceneProblem& p) { return p.error; });
+    state_.planMessage =
+        "cannot plan: " +
+        (state_.worldError.empty() ? error->path + ": " + error->message : state_.worldError);
+    if (errors > 1)
+      state_.planMessage +=
+          " (and " + std::to_string(errors - 1) + " more problems, listed in the Scene tab)";
+    return;
+  }
   const RegraspSettings& settings = state_.settings;
   state_.plannedVersion = state_.version;
   state_.job.start(state_.scene, settings);

@@ -324,6 +324,10 @@ int HeadlessRun::expect(const ScriptAction& a) {
     const std::string got = !s.plan ? "none" : s.plannedVersion != s.version ? "stale" : "solved";
     if (want != got) return fail(a, "the plan is " + got + ", expected " + want);
   }
+  if (auto m = r.find("plan_message")) {
+    if (s.planMessage.find(m->string()) == std::string::npos)
+      return fail(a, "the Plan tab says \"" + s.planMessage + "\"");
+  }
   if (auto m = r.find("motion")) {
     const bool made = s.motion.has_value();
     if (m->boolean() != made)
