@@ -59,7 +59,8 @@ add_test(NAME window_tests_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:pivot_window_tests>)
 
 # The GUI: scripted runs offscreen (EGL), and the real window under Xvfb.
-foreach(script edit_drag_save undo_redo debugger cancel motion_playback plan_invalid_scene)
+foreach(script edit_drag_save undo_redo debugger cancel motion_playback plan_invalid_scene
+               open_clears)
   add_test(NAME gui_script_${script}
     COMMAND $<TARGET_FILE:pivot> gui --headless --size 1024x700
             --script ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.json

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <numbers>
 
 #include "EditGeometry.h"
@@ -35,6 +36,24 @@ Scene emptyRoom() {
 
 }  // namespace
 
+namespace {
+
+// The wall clock as HH:MM:SS, to say when a result was made.
+std::string clockTime() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%H:%M:%S", &local);
+  return buf;
+}
+
+void showInSaveAs(GuiState& state, const std::filesystem::path& file) {
+  std::snprintf(state.saveAs.data(), state.saveAs.size(), "%s", file.c_str());
+}
+
+}  // namespace
+
 GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scene)
     : context_(&context) {
   if (render::Status s = render::SceneRenderer::create(renderer_); !s.ok())
@@ -44,6 +63,7 @@ GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scen
   } else {
     state_.scene = loadScene(scene);
     state_.path = scene;
+    showInSaveAs(state_, scene);
   }
   state_.settings.seed = state_.scene.planner.seed;
   state_.settings.time_limit_s = state_.scene.planner.time_limit_s;
@@ -66,8 +86,14 @@ bool GuiApp::open(const std::filesystem::path& file) {
     state_.job.take();
     state_.scene = std::move(scene);
     state_.path = file;
+    showInSaveAs(state_, file);
     state_.history.clear();
+    // Nothing of the last scene's results stays: plan, trace, motion and what was said of them.
     state_.plan.reset();
+    ++state_.planVersion;
+    state_.planMessage.clear();
+    state_.motion.reset();
+    state_.motionMessage.clear();
     state_.events.clear();
     state_.cursor.reset();
     state_.selection = {};
@@ -94,6 +120,7 @@ bool GuiApp::save(const std::filesystem::path& file) {
   try {
     saveScene(state_.scene, target);
     state_.path = target;
+    showInSaveAs(state_, target);
     state_.dirty = false;
     state_.status = "saved " + target.string();
     return true;
@@ -182,6 +209,9 @@ void GuiApp::takePlannerResult() {
     state_.planMessage = "cannot plan: " + r->error;
     return;
   }
+  // The motion was made from the plan this run replaces.
+  state_.motion.reset();
+  state_.motionMessage.clear();
   state_.events = std::move(r->events);
   state_.header = r->header;
   state_.cursor = std::make_unique<TraceCursor>(state_.events, state_.header.grasps);
@@ -209,6 +239,7 @@ void GuiApp::takePlannerResult() {
     state_.planMessage = std::string(statusName(r->plan.status)) + ": " + r->plan.message;
     state_.plan.reset();
   }
+  state_.planMessage += " (" + clockTime() + ")";
   ++state_.planVersion;
 }
 
@@ -238,6 +269,7 @@ void GuiApp::takeMotionResult() {
       state_.motionJob.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
     return;
   MotionResult r = state_.motionJob.get();
+  if (state_.motionPlanVersion != state_.planVersion) return;  // made for a plan since replaced
   if (!r.ok) {
     state_.motion.reset();
     state_.motionMessage = "cannot make the motion: " + r.message;
@@ -248,7 +280,7 @@ void GuiApp::takeMotionResult() {
   std::snprintf(buf, sizeof buf, "motion: %.1f s, %d pivots, %d steps, made in %.1f s",
                 state_.motion->summary.duration_s, state_.motion->summary.pivots,
                 state_.motion->summary.steps, state_.motion->summary.generation_time_s);
-  state_.motionMessage = buf;
+  state_.motionMessage = buf + (" (" + clockTime() + ")");
   if (const std::string contacts = describeLinkContacts(state_.motion->summary); !contacts.empty())
     state_.motionMessage += "\n" + contacts;
   state_.time = 0.0;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <future>
@@ -53,7 +54,8 @@ struct WidgetRect {
 struct GuiState {
   // The document.
   Scene scene;
-  std::filesystem::path path;  ///< where Save writes; empty for a new scene
+  std::filesystem::path path;      ///< where Save writes; empty for a new scene
+  std::array<char, 512> saveAs{};  ///< the Save As field: the file, after each open and save
   bool dirty = false;
   std::uint64_t version = 1;  ///< bumped by every edit
   SceneHistory history;

@@ -323,13 +323,10 @@ void GuiApp::scenePanel() {
     ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", state_.worldError.c_str());
 
   ImGui::Separator();
-  static char saveAs[512] = "";
-  if (saveAs[0] == '\0' && !state_.path.empty())
-    std::snprintf(saveAs, sizeof saveAs, "%s", state_.path.c_str());
   ImGui::SetNextItemWidth(-90);
-  ImGui::InputText("##saveas", saveAs, sizeof saveAs);
+  ImGui::InputText("##saveas", state_.saveAs.data(), state_.saveAs.size());
   ImGui::SameLine();
-  if (button("Save As")) save(saveAs);
+  if (button("Save As")) save(std::filesystem::path(state_.saveAs.data()));
   if (button("Save")) {
     if (state_.path.empty())
       state_.status = "save: the scene has no file yet; use Save As";

@@ -325,8 +325,13 @@ int HeadlessRun::expect(const ScriptAction& a) {
     if (want != got) return fail(a, "the plan is " + got + ", expected " + want);
   }
   if (auto m = r.find("plan_message")) {
-    if (s.planMessage.find(m->string()) == std::string::npos)
+    const std::string want = m->string();
+    if (want.empty() ? !s.planMessage.empty() : s.planMessage.find(want) == std::string::npos)
       return fail(a, "the Plan tab says \"" + s.planMessage + "\"");
+  }
+  if (auto f = r.find("save_as")) {
+    if (f->string() != s.saveAs.data())
+      return fail(a, "the Save As field holds \"" + std::string(s.saveAs.data()) + "\"");
   }
   if (auto m = r.find("motion")) {
     const bool made = s.motion.has_value();

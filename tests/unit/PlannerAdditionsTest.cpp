@@ -122,9 +122,10 @@ TEST(PlannerAdditions, WithoutReachabilityAnUnreachableGoalRunsToTheLimit) {
   RegraspSettings off = without(Addition::Reachability);
   off.time_limit_s = 1.0;
   const Outcome run = plan("unreachable", off);
-  EXPECT_NE(run.plan.status, PlanStatus::Solved);
+  // Planning goes on until the limit (how far it gets in 1 s depends on the machine: under the
+  // sanitizers on a busy one, not past the walking roadmap).
+  EXPECT_EQ(run.plan.status, PlanStatus::Timeout) << run.plan.message;
   EXPECT_EQ(run.plan.message.rfind("unreachable:", 0), std::string::npos) << run.plan.message;
-  EXPECT_NE(run.trace.find("\"phase\":\"visibility\""), std::string::npos);
 }
 
 TEST(PlannerAdditions, WithoutMotionTimeTheSearchWeighsMetres) {
