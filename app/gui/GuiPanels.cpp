@@ -232,6 +232,22 @@ void GuiApp::leftPanel() {
 void GuiApp::scenePanel() {
   Scene& s = state_.scene;
   SceneWidget w{*this, panelEditBefore_};
+  // Saving and undoing first: the fields of a selection below never move them.
+  ImGui::SetNextItemWidth(-90);
+  ImGui::InputText("##saveas", state_.saveAs.data(), state_.saveAs.size());
+  ImGui::SameLine();
+  if (button("Save As")) save(std::filesystem::path(state_.saveAs.data()));
+  if (button("Save")) {
+    if (state_.path.empty())
+      state_.status = "save: the scene has no file yet; use Save As";
+    else
+      save();
+  }
+  ImGui::SameLine();
+  if (button("Undo")) undo();
+  ImGui::SameLine();
+  if (button("Redo")) redo();
+  ImGui::Separator();
   if (button("Add box")) {
     const Scene before = s;
     Obstacle o;
@@ -321,22 +337,6 @@ void GuiApp::scenePanel() {
                        "%s: %s", p.path.c_str(), p.message.c_str());
   if (!state_.worldError.empty())
     ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", state_.worldError.c_str());
-
-  ImGui::Separator();
-  ImGui::SetNextItemWidth(-90);
-  ImGui::InputText("##saveas", state_.saveAs.data(), state_.saveAs.size());
-  ImGui::SameLine();
-  if (button("Save As")) save(std::filesystem::path(state_.saveAs.data()));
-  if (button("Save")) {
-    if (state_.path.empty())
-      state_.status = "save: the scene has no file yet; use Save As";
-    else
-      save();
-  }
-  ImGui::SameLine();
-  if (button("Undo")) undo();
-  ImGui::SameLine();
-  if (button("Redo")) redo();
 }
 
 void GuiApp::obstaclePanel() {
@@ -468,11 +468,17 @@ void GuiApp::plannerPanel() {
   w.track();
   sliderInt("visibility stop", state_.settings.visibility_stop, 10, 2000);
 
+  // Plan and Cancel each keep their place, the one that does not apply greyed out: a double
+  // click on Plan must not cancel the run it started.
   const bool running = state_.job.running();
-  if (!running) {
-    if (button("Plan")) startPlanning();
-  } else {
-    if (button("Cancel")) state_.job.cancel();
+  ImGui::BeginDisabled(running);
+  if (button("Plan")) startPlanning();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!running);
+  if (button("Cancel")) state_.job.cancel();
+  ImGui::EndDisabled();
+  if (running) {
     const PlannerProgress p = state_.job.progress();
     ImGui::Text("%s  %.2f s", phaseName(p.phase), p.elapsed_s);
     ImGui::Text("walk %d  object %d (critical %d)", p.walk_nodes, p.object_nodes, p.critical_nodes);
@@ -491,8 +497,11 @@ void GuiApp::debuggerPanel() {
   const RoadmapState& rs = state_.cursor->state();
   ImGui::Text("event %zu of %zu, phase %s", state_.cursor->count(), state_.events.size(),
               phaseName(rs.phase));
+  // Three lines kept for the event's words, however many it takes: the controls below stay put.
+  ImGui::BeginChild("event", {0, 3 * ImGui::GetTextLineHeightWithSpacing()});
   if (const TraceEvent* e = state_.cursor->current())
     ImGui::TextWrapped("%s", describeEvent(*e).c_str());
+  ImGui::EndChild();
   ImGui::Separator();
   ImGui::Text("object roadmap: %d nodes, %d edges, %d components", rs.object.nodeCount(),
               rs.object.edgeCount(), componentCount(rs.object));
