@@ -44,6 +44,13 @@ struct SceneWidget {
   }
 };
 
+// Coloured text that wraps at the panel's edge instead of running off it.
+void colouredWrapped(const ImVec4& c, const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, c);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
 }  // namespace
 
 bool GuiApp::button(const char* label) {
@@ -191,6 +198,10 @@ void GuiApp::leftPanel() {
   ImGui::Begin("Pivot", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoTitleBar);
+  // Fields leave room for the longest label beside them, which ImGui would otherwise clip.
+  const float labels =
+      ImGui::CalcTextSize("turning radius (m)").x + 2.0f * ImGui::GetStyle().ItemInnerSpacing.x;
+  ImGui::PushItemWidth(-labels);
   if (ImGui::BeginTabBar("modes")) {
     const std::pair<const char*, GuiMode> tabs[] = {{"Scene", GuiMode::Edit},
                                                     {"Plan", GuiMode::Plan},
@@ -224,6 +235,7 @@ void GuiApp::leftPanel() {
     }
     ImGui::EndTabBar();
   }
+  ImGui::PopItemWidth();
   ImGui::Separator();
   if (!state_.status.empty()) ImGui::TextWrapped("%s", state_.status.c_str());
   ImGui::End();
@@ -333,10 +345,9 @@ void GuiApp::scenePanel() {
   }
   // What is wrong with the scene, as `pivot check` says it.
   for (const SceneProblem& p : state_.problems)
-    ImGui::TextColored(p.error ? ImVec4(0.9f, 0.2f, 0.2f, 1) : ImVec4(0.8f, 0.6f, 0.1f, 1),
-                       "%s: %s", p.path.c_str(), p.message.c_str());
-  if (!state_.worldError.empty())
-    ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", state_.worldError.c_str());
+    colouredWrapped(p.error ? ImVec4(0.9f, 0.2f, 0.2f, 1) : ImVec4(0.8f, 0.6f, 0.1f, 1),
+                    p.path + ": " + p.message);
+  if (!state_.worldError.empty()) colouredWrapped({0.9f, 0.2f, 0.2f, 1}, state_.worldError);
 }
 
 void GuiApp::obstaclePanel() {
@@ -416,7 +427,7 @@ void GuiApp::obstaclePanel() {
     bool clear = true;
     for (const SceneProblem& pr : state_.problems)
       if (pr.path == key) {
-        ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", pr.message.c_str());
+        colouredWrapped({0.9f, 0.2f, 0.2f, 1}, pr.message);
         clear = false;
       }
     if (clear) ImGui::TextColored({0.2f, 0.6f, 0.2f, 1}, "the box is free here");
@@ -430,7 +441,8 @@ void GuiApp::obstaclePanel() {
         }
         std::string names;
         for (const std::string& h : hits) names += (names.empty() ? "" : ", ") + h;
-        ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "grasp %d: the robot hits %s", g, names.c_str());
+        colouredWrapped({0.9f, 0.2f, 0.2f, 1},
+                        "grasp " + std::to_string(g) + ": the robot hits " + names);
       }
   }
 }
