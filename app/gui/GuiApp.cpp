@@ -65,10 +65,9 @@ GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scen
     state_.path = scene;
     showInSaveAs(state_, scene);
   }
-  state_.settings.seed = state_.scene.planner.seed;
-  state_.settings.time_limit_s = state_.scene.planner.time_limit_s;
   afterChange();
   state_.dirty = false;
+  state_.savedStamp = state_.history.stamp();
 }
 
 GuiApp::~GuiApp() {
@@ -98,11 +97,10 @@ bool GuiApp::open(const std::filesystem::path& file) {
     state_.cursor.reset();
     state_.selection = {};
     state_.framed = false;
-    state_.settings.seed = state_.scene.planner.seed;
-    state_.settings.time_limit_s = state_.scene.planner.time_limit_s;
     ++state_.version;
     afterChange();
     state_.dirty = false;
+    state_.savedStamp = state_.history.stamp();
     state_.status = "opened " + file.string();
     return true;
   } catch (const InputError& e) {
@@ -122,6 +120,7 @@ bool GuiApp::save(const std::filesystem::path& file) {
     state_.path = target;
     showInSaveAs(state_, target);
     state_.dirty = false;
+    state_.savedStamp = state_.history.stamp();
     state_.status = "saved " + target.string();
     return true;
   } catch (const InputError& e) {
@@ -137,10 +136,17 @@ void GuiApp::edited(const Scene& before) {
   afterChange();
 }
 
+void GuiApp::settingEdited(const Scene& before) {
+  // The scene's planner seed or time limit: saved with the scene and undone like any edit,
+  // but the plan made before still fits the scene.
+  state_.history.record(before);
+  state_.dirty = true;
+}
+
 bool GuiApp::undo() {
   if (!state_.history.undo(state_.scene)) return false;
   ++state_.version;
-  state_.dirty = true;
+  state_.dirty = state_.history.stamp() != state_.savedStamp;
   afterChange();
   return true;
 }
@@ -148,7 +154,7 @@ bool GuiApp::undo() {
 bool GuiApp::redo() {
   if (!state_.history.redo(state_.scene)) return false;
   ++state_.version;
-  state_.dirty = true;
+  state_.dirty = state_.history.stamp() != state_.savedStamp;
   afterChange();
   return true;
 }
@@ -196,6 +202,9 @@ void GuiApp::startPlanning() {
           " (and " + std::to_string(errors - 1) + " more problems, listed in the Scene tab)";
     return;
   }
+  // Seed and time limit come from the scene's planner section, which the Plan tab edits.
+  state_.settings.seed = state_.scene.planner.seed;
+  state_.settings.time_limit_s = state_.scene.planner.time_limit_s;
   const RegraspSettings& settings = state_.settings;
   state_.plannedVersion = state_.version;
   state_.job.start(state_.scene, settings);

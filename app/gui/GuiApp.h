@@ -59,6 +59,7 @@ struct GuiState {
   bool dirty = false;
   std::uint64_t version = 1;  ///< bumped by every edit
   SceneHistory history;
+  std::uint64_t savedStamp = 0;  ///< the history's stamp when the file was last opened or saved
   std::vector<SceneProblem> problems;
   std::unique_ptr<CollisionWorld> world;
   std::string worldError;  ///< a collision world that cannot be built (a missing mesh)
@@ -145,6 +146,8 @@ class GuiApp {
   Eigen::Vector2d pixelOf(double x, double y) const;
   /// Applies a finished edit: records `before` for undo, marks the document and the plan.
   void edited(const Scene& before);
+  /// An edit of the scene's planner seed or time limit: recorded and marked, the plan kept.
+  void settingEdited(const Scene& before);
   /// Takes back the latest edit (or puts it back); false when there is none.
   bool undo();
   bool redo();

@@ -35,10 +35,11 @@ ImVec4 colour(render::Rgba c) {
 struct SceneWidget {
   GuiApp& app;
   std::optional<Scene>& before;
+  bool setting = false;  ///< a planner setting of the scene: the plan stays current
   void track() {
     if (ImGui::IsItemActivated()) before = app.state().scene;
     if (ImGui::IsItemDeactivatedAfterEdit() && before) {
-      app.edited(*before);
+      setting ? app.settingEdited(*before) : app.edited(*before);
       before.reset();
     }
   }
@@ -468,8 +469,18 @@ void GuiApp::plannerPanel() {
     }
     ImGui::TreePop();
   }
-  ImGui::InputScalar("seed", ImGuiDataType_U64, &state_.settings.seed);
-  sliderDouble("time limit (s)", state_.settings.time_limit_s, 1.0, 300.0, "%.0f");
+  // Seed and time limit are the scene's (its planner section): edits are marked, undone, saved.
+  SceneWidget setting{*this, panelEditBefore_, true};
+  ImGui::InputScalar("seed", ImGuiDataType_U64, &s.planner.seed);
+  setting.track();
+  const double limit = s.planner.time_limit_s;
+  if (sliderDouble("time limit (s)", s.planner.time_limit_s, 1.0, 300.0, "%.0f") &&
+      !ImGui::IsItemActive() && !ImGui::IsItemDeactivatedAfterEdit()) {
+    Scene before = s;  // set by a script in one step, not dragged
+    before.planner.time_limit_s = limit;
+    settingEdited(before);
+  }
+  setting.track();
   const double minRadius = 0.05;
   if (ImGui::DragScalar("turning radius (m)", ImGuiDataType_Double, &s.planner.turning_radius,
                         0.01f, &minRadius)) {

@@ -329,6 +329,10 @@ int HeadlessRun::expect(const ScriptAction& a) {
     if (want.empty() ? !s.planMessage.empty() : s.planMessage.find(want) == std::string::npos)
       return fail(a, "the Plan tab says \"" + s.planMessage + "\"");
   }
+  if (auto t = r.find("time_limit_s")) {
+    if (t->number() != s.scene.planner.time_limit_s)
+      return fail(a, "the scene's time limit is " + std::to_string(s.scene.planner.time_limit_s));
+  }
   if (auto f = r.find("save_as")) {
     if (f->string() != s.saveAs.data())
       return fail(a, "the Save As field holds \"" + std::string(s.saveAs.data()) + "\"");

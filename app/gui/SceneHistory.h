@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "scene/Scene.h"
@@ -20,10 +21,18 @@ class SceneHistory {
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
   void clear();
+  /// Names the scene as it stands: every edit gives a new stamp, undo and redo bring back the
+  /// stamp of the state they return to. Equal stamps, equal scenes (what "unsaved" compares).
+  std::uint64_t stamp() const { return stamp_; }
 
  private:
+  struct State {
+    Scene scene;
+    std::uint64_t stamp = 0;
+  };
   static constexpr std::size_t kLimit = 200;
-  std::vector<Scene> undo_, redo_;
+  std::vector<State> undo_, redo_;
+  std::uint64_t stamp_ = 0, next_ = 1;
 };
 
 }  // namespace pivot::app
