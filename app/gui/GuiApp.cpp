@@ -34,10 +34,6 @@ Scene emptyRoom() {
   return s;
 }
 
-}  // namespace
-
-namespace {
-
 // The wall clock as HH:MM:SS, to say when a result was made.
 std::string clockTime() {
   const std::time_t now = std::time(nullptr);
