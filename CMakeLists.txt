@@ -42,6 +42,13 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
+# Debian's Python: the packages the bindings and the Python tests use (pybind11, numpy, pytest,
+# networkx, matplotlib) are Debian's, and another python3 earlier on PATH would not see them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
 add_subdirectory(planner)
 add_subdirectory(render)
 add_subdirectory(app)

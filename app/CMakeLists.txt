@@ -7,6 +7,7 @@ add_executable(pivot
   commands/BenchCommand.cpp
   commands/CheckCommand.cpp
   commands/DemoCommand.cpp
+  commands/ExportCommand.cpp
   commands/GuiCommand.cpp
   gui/EditGeometry.cpp
   gui/GuiApp.cpp

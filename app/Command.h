@@ -21,6 +21,7 @@ using AddCommand = void (*)(CLI::App& app, CommandRun& run);
 void addBenchCommand(CLI::App& app, CommandRun& run);
 void addCheckCommand(CLI::App& app, CommandRun& run);
 void addDemoCommand(CLI::App& app, CommandRun& run);
+void addExportCommand(CLI::App& app, CommandRun& run);
 void addGuiCommand(CLI::App& app, CommandRun& run);
 void addMotionCommand(CLI::App& app, CommandRun& run);
 void addPlanCommand(CLI::App& app, CommandRun& run);

@@ -49,6 +49,9 @@ add_library(pivot_planner
   robot/Kinematics.cpp
   robot/Hrp2.cpp
   robot/RobotBody.cpp
+  export/MotionTables.cpp
+  export/PlanCsv.cpp
+  export/RoadmapGraphMl.cpp
 )
 target_include_directories(pivot_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pivot_planner

@@ -32,6 +32,7 @@ add_executable(pivot_unit_tests
   unit/FootstepPlannerTest.cpp
   unit/WholeBodyIkTest.cpp
   unit/MotionTest.cpp
+  unit/ExportTest.cpp
 )
 target_link_libraries(pivot_unit_tests PRIVATE pivot_planner fcl GTest::gtest_main)
 target_compile_definitions(pivot_unit_tests PRIVATE
@@ -143,6 +144,12 @@ add_test(NAME bench_render_smoke
 # Command-line tests of the pivot executable.
 add_test(NAME cli_tests
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
+
+# Python tests (pytest): exports read by the csv module and networkx.
+add_test(NAME python_tests
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python_tests PROPERTIES
+  ENVIRONMENT "PIVOT=$<TARGET_FILE:pivot>;PIVOT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 
 # GCC 12 reports a false -Wrestrict inside std::string for this file (GCC bug 105329).
 set_source_files_properties(unit/SceneErrorTest.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

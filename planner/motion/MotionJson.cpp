@@ -5,6 +5,7 @@
 
 #include "scene/AtomicFile.h"
 #include "scene/InputLimits.h"
+#include "scene/NumberText.h"
 
 namespace pivot {
 
@@ -12,20 +13,6 @@ namespace {
 
 constexpr int kDigits = 6;     // 1 micrometre, 1 microradian
 constexpr int kComDigits = 9;  // second differences over 10 ms amplify rounding 10^4 times
-
-// Fixed-point text without trailing zeros: short, exact to `digits` decimals, and the same
-// on every run.
-void appendNumber(std::string& out, double x, int digits = kDigits) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, digits);
-  std::string_view s(buf, static_cast<std::size_t>(r.ptr - buf));
-  if (s.find('.') != std::string_view::npos) {
-    while (s.back() == '0') s.remove_suffix(1);
-    if (s.back() == '.') s.remove_suffix(1);
-  }
-  if (s == "-0") s = "0";
-  out += s;
-}
 
 void appendArray(std::string& out, const double* values, std::size_t n, int digits = kDigits) {
   out += '[';
@@ -161,7 +148,7 @@ std::string motionToText(const Motion& m) {
   for (std::size_t i = 0; i < m.frames.size(); ++i) {
     const MotionFrame& f = m.frames[i];
     out += i ? ",\n    {\"t\": " : "\n    {\"t\": ";
-    appendNumber(out, f.t);
+    appendNumber(out, f.t, kDigits);
     out += ", \"base\": ";
     appendPose(out, f.base);
     out += ", \"q\": ";
@@ -184,7 +171,7 @@ std::string motionToText(const Motion& m) {
   for (std::size_t i = 0; i < m.events.size(); ++i) {
     const MotionEvent& e = m.events[i];
     out += i ? ",\n    {\"t\": " : "\n    {\"t\": ";
-    appendNumber(out, e.t);
+    appendNumber(out, e.t, kDigits);
     out += ", \"type\": \"";
     out += motionEventName(e.type);
     out += "\", \"detail\": ";
@@ -194,13 +181,13 @@ std::string motionToText(const Motion& m) {
   out += m.events.empty() ? "],\n" : "\n  ],\n";
   const MotionSummary& s = m.summary;
   out += "  \"summary\": {\"duration_s\": ";
-  appendNumber(out, s.duration_s);
+  appendNumber(out, s.duration_s, kDigits);
   out += ", \"pivots\": " + std::to_string(s.pivots);
   out += ", \"steps\": " + std::to_string(s.steps);
   out += ", \"max_hand_error_m\": ";
-  appendNumber(out, s.max_hand_error_m);
+  appendNumber(out, s.max_hand_error_m, kDigits);
   out += ", \"min_zmp_margin_m\": ";
-  appendNumber(out, s.min_zmp_margin_m);
+  appendNumber(out, s.min_zmp_margin_m, kDigits);
   out += ", \"joint_limit_violations\": " + std::to_string(s.joint_limit_violations);
   out += ", \"link_obstacle_contact_frames\": " + std::to_string(s.link_obstacle_contact_frames);
   out += ", \"link_box_contact_frames\": " + std::to_string(s.link_box_contact_frames);

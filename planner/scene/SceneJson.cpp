@@ -35,26 +35,6 @@ void mergeUnknown(Json& out, const Json& extra) {
   }
 }
 
-std::optional<std::filesystem::path> resolveFrom(const std::filesystem::path& source,
-                                                 const std::string& file) {
-  std::error_code ec;
-  const std::filesystem::path p(file);
-  if (p.is_absolute()) {
-    if (std::filesystem::is_regular_file(p, ec)) return p;
-    return std::nullopt;
-  }
-  if (!source.empty()) {
-    std::filesystem::path dir = std::filesystem::absolute(source, ec).parent_path();
-    while (!dir.empty()) {
-      if (std::filesystem::is_regular_file(dir / p, ec)) return (dir / p).lexically_normal();
-      if (dir == dir.root_path()) break;
-      dir = dir.parent_path();
-    }
-  }
-  if (std::filesystem::is_regular_file(p, ec)) return p;
-  return std::nullopt;
-}
-
 using limits::kAngle, limits::kBodySize, limits::kCoordinate;
 // A day: no planning run is meant to take longer.
 constexpr double kMaxTimeLimit = 86400.0;
@@ -98,7 +78,7 @@ Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesys
     const JsonReader f = m.at("file");
     mesh.file = f.string();
     if (mesh.file.empty()) f.fail("must name a mesh file");
-    auto found = resolveFrom(source, mesh.file);
+    auto found = findBeside(source, mesh.file);
     if (!found)
       f.fail("mesh file '" + mesh.file +
              "' not found (looked beside the scene, in the folders above it and in the working "
@@ -116,8 +96,28 @@ Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesys
 
 }  // namespace
 
+std::optional<std::filesystem::path> findBeside(const std::filesystem::path& source,
+                                                const std::string& file) {
+  std::error_code ec;
+  const std::filesystem::path p(file);
+  if (p.is_absolute()) {
+    if (std::filesystem::is_regular_file(p, ec)) return p;
+    return std::nullopt;
+  }
+  if (!source.empty()) {
+    std::filesystem::path dir = std::filesystem::absolute(source, ec).parent_path();
+    while (!dir.empty()) {
+      if (std::filesystem::is_regular_file(dir / p, ec)) return (dir / p).lexically_normal();
+      if (dir == dir.root_path()) break;
+      dir = dir.parent_path();
+    }
+  }
+  if (std::filesystem::is_regular_file(p, ec)) return p;
+  return std::nullopt;
+}
+
 std::optional<std::filesystem::path> resolveScenePath(const Scene& scene, const std::string& file) {
-  return resolveFrom(scene.source, file);
+  return findBeside(scene.source, file);
 }
 
 void recomputeFaceGrasps(Scene& scene) {

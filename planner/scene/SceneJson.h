@@ -25,6 +25,9 @@ void saveScene(const Scene& scene, const std::filesystem::path& file);
 /// Finds a file named in a scene: relative paths are tried against the scene file's folder and
 /// each folder above it (so scenes/x.json finds assets/...), then the working directory.
 std::optional<std::filesystem::path> resolveScenePath(const Scene& scene, const std::string& file);
+/// The same search beside any file (`source`; none when empty): a motion's robot model.
+std::optional<std::filesystem::path> findBeside(const std::filesystem::path& source,
+                                                const std::string& file);
 
 /// Recomputes the face grasps after the object size or the robot footprint changed.
 void recomputeFaceGrasps(Scene& scene);

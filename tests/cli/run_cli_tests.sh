@@ -37,6 +37,7 @@ cd "$src"
 expect 0 "help" -- "$pivot" --help
 for sub in demo check plan bench steer validate render gui; do contains "help lists $sub" "$out" "$sub"; done
 contains "help lists motion" "$out" "motion"
+contains "help lists export" "$out" "export"
 expect 2 "no subcommand" -- "$pivot"
 expect 2 "unknown subcommand" -- "$pivot" frobnicate
 
@@ -196,6 +197,21 @@ contains "motion warns of link contacts" "$err" "warning: links touch obstacles 
 expect 0 "motion again" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c1.json" --no-timings
 expect 0 "motion once more" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c2.json" --no-timings
 cmp -s "$tmp/c1.json" "$tmp/c2.json" || fail "same plan, different motion files"
+# pivot export: a motion into CSV tables beside a robot found through the motion's own path;
+# refusals name the file and what is wrong.
+expect 0 "export a motion" -- "$pivot" export "$tmp/c1.json" --out "$tmp/tables"
+contains "export motion summary" "$out" " footsteps, "
+for f in frames footsteps support events; do [ -s "$tmp/tables/$f.csv" ] || fail "export wrote no $f.csv"; done
+expect 0 "export a plan" -- "$pivot" export tests/data/corridor_plan.json --out "$tmp/plan.csv"
+contains "export plan csv header" "$(head -1 "$tmp/plan.csv")" "segment,type,grasp"
+expect 2 "export a scene" -- "$pivot" export scenes/one_passage.json --out "$tmp/x.csv"
+contains "export scene message" "$err" 'cannot export a "pivot-scene/1" file'
+expect 2 "export a plan's events" -- "$pivot" export tests/data/corridor_plan.json --out "$tmp/x.csv" --events 3
+contains "export events message" "$err" "--events: only a trace has events"
+sed 's|"robot": "[^"]*"|"robot": "nowhere/robot.urdf"|' "$tmp/c1.json" >"$tmp/lost.motion.json"
+expect 2 "export a motion without its robot" -- "$pivot" export "$tmp/lost.motion.json" --out "$tmp/lost"
+contains "export robot message" "$err" "robot: file 'nowhere/robot.urdf' not found"
+expect 2 "export into a missing folder" -- "$pivot" export tests/data/corridor_plan.json --out "$tmp/no/such/plan.csv"
 expect 2 "motion missing plan" -- "$pivot" motion scenes/one_passage.json "$tmp/none.json" --out "$tmp/nomotion.json"
 contains "motion missing plan message" "$err" "$tmp/none.json: cannot open file"
 [ ! -e "$tmp/nomotion.json" ] || fail "motion with a missing plan wrote a file"
