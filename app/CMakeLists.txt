@@ -1,6 +1,7 @@
 add_executable(pivot
   main.cpp
   SceneLoading.cpp
+  BenchResults.cpp
   SceneSummary.cpp
   OptionChecks.cpp
   PlannerOptions.cpp

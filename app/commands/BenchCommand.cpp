@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "BenchResults.h"
 #include "Command.h"
 #include "OptionChecks.h"
 #include "PlannerOptions.h"
@@ -33,6 +34,7 @@ struct BenchArgs {
   std::string json;
   std::string omplLog;
   bool ablation = false;
+  std::string shard;  ///< "K/N", empty for the whole grid
   PlannerOptions planner;
 };
 
@@ -42,36 +44,6 @@ struct Variant {
   std::string name;
   std::bitset<kAdditionCount> without;
 };
-
-struct RunResult {
-  std::uint64_t seed = 0;
-  PlanStatus status = PlanStatus::Failed;
-  bool valid = false;
-  double time_s = 0.0;
-  int regrasps = 0;
-  double length_m = 0.0;  // box path plus walks
-  double motion_s = 0.0;  // estimated seconds of robot motion
-  int object_nodes = 0, grasp_nodes = 0, grasp_edges = 0, regrasp_links = 0, walk_nodes = 0;
-  std::uint64_t collision_queries = 0;
-  std::string visibility_end;
-  std::string message;
-};
-
-struct SceneBench {
-  std::string name;
-  std::string variant;
-  std::vector<RunResult> runs;
-  double wall_s = 0.0;
-};
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 RunResult runOne(const Scene& scene, const RegraspSettings& base, std::uint64_t seed) {
   RegraspSettings settings = base;
@@ -85,6 +57,9 @@ RunResult runOne(const Scene& scene, const RegraspSettings& base, std::uint64_t 
   r.message = run.plan.message;
   const Json& s = run.plan.stats;
   r.object_nodes = s.value("object_nodes", 0);
+  r.critical_nodes = s.value("critical_nodes", 0);
+  const Json phases = s.value("phase_time_s", Json::object());
+  for (const std::string& p : kBenchPhases) r.phase_s.push_back(phases.value(p, 0.0));
   for (const Json& g : s.value("grasp_roadmaps", Json::array())) {
     r.grasp_nodes += g.value("nodes", 0);
     r.grasp_edges += g.value("edges", 0);
@@ -104,150 +79,60 @@ RunResult runOne(const Scene& scene, const RegraspSettings& base, std::uint64_t 
   return r;
 }
 
-Json summaryJson(const SceneBench& b) {
-  std::vector<double> times, regrasps, lengths, motions, nodes, queries;
-  int solved = 0, invalid = 0, byRule = 0;
-  for (const RunResult& r : b.runs) {
-    byRule += r.visibility_end == "rule" ? 1 : 0;
-    times.push_back(r.time_s);
-    nodes.push_back(r.object_nodes + r.grasp_nodes + r.walk_nodes);
-    queries.push_back(static_cast<double>(r.collision_queries));
-    if (r.status != PlanStatus::Solved) continue;
-    ++solved;
-    invalid += r.valid ? 0 : 1;
-    regrasps.push_back(r.regrasps);
-    lengths.push_back(r.length_m);
-    motions.push_back(r.motion_s);
+// "K/N" with 1 <= K <= N, or nothing when the option is not given.
+bool parseShard(const std::string& text, int& index, int& count) {
+  index = count = 1;
+  if (text.empty()) return true;
+  char tail = 0;
+  return std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &tail) == 2 && count >= 1 &&
+         count <= 1000000 && index >= 1 && index <= count;
+}
+
+int writeOutputs(const BenchRecord& record, const std::string& json, const std::string& log) {
+  try {
+    if (!json.empty()) writeFileAtomically(json, dumpJson(benchToJson(record), 1) + "\n");
+    if (!log.empty()) writeFileAtomically(log, omplLog(record));
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
   }
-  Json s = Json::object();
-  s["runs"] = b.runs.size();
-  s["visibility_by_rule"] = byRule;
-  s["solved"] = solved;
-  s["invalid"] = invalid;
-  s["time_s"] = {{"min", quantile(times, 0)},
-                 {"median", quantile(times, 0.5)},
-                 {"p95", quantile(times, 0.95)},
-                 {"max", quantile(times, 1)}};
-  s["regrasps"] = {{"min", quantile(regrasps, 0)},
-                   {"median", quantile(regrasps, 0.5)},
-                   {"max", quantile(regrasps, 1)}};
-  s["path_length_m_median"] = quantile(lengths, 0.5);
-  s["motion_time_s_median"] = quantile(motions, 0.5);
-  s["nodes_median"] = quantile(nodes, 0.5);
-  s["queries_median"] = quantile(queries, 0.5);
-  s["wall_s"] = b.wall_s;
-  return s;
+  for (const SceneBench& b : record.benches)
+    for (const RunResult& r : b.runs)
+      if (r.status == PlanStatus::Solved && !r.valid)
+        return kNotSolved;  // never hide an invalid plan
+  return kOk;
 }
 
-void printSummary(const SceneBench& b, const BenchArgs& args, std::ostream& out) {
-  const Json s = summaryJson(b);
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%s (%s, %zu runs, %d thread%s)\n"
-                "  solved    %d/%zu%s\n"
-                "  time      min %.2f s  median %.2f s  p95 %.2f s  max %.2f s\n"
-                "  regrasps  median %.0f (%.0f..%.0f)\n"
-                "  path      median %.1f m (box path + walks), about %.0f s of motion\n"
-                "  nodes     median %.0f (object + grasp roadmaps + walking roadmap)\n"
-                "  queries   median %.0f (collision + distance)\n",
-                b.name.c_str(), b.variant.c_str(), b.runs.size(), args.threads,
-                args.threads == 1 ? "" : "s", s["solved"].get<int>(), b.runs.size(),
-                s["invalid"].get<int>()
-                    ? ("  (" + std::to_string(s["invalid"].get<int>()) + " INVALID)").c_str()
-                    : "",
-                s["time_s"]["min"].get<double>(), s["time_s"]["median"].get<double>(),
-                s["time_s"]["p95"].get<double>(), s["time_s"]["max"].get<double>(),
-                s["regrasps"]["median"].get<double>(), s["regrasps"]["min"].get<double>(),
-                s["regrasps"]["max"].get<double>(), s["path_length_m_median"].get<double>(),
-                s["motion_time_s_median"].get<double>(), s["nodes_median"].get<double>(),
-                s["queries_median"].get<double>());
-  out << buf;
-}
-
-// One line per variant, beside the full method's figures.
-void printAblation(const std::vector<SceneBench>& benches, std::ostream& out) {
-  const Json full = summaryJson(benches.front());
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s ablation, %zu runs each\n  %-26s %7s %9s %9s %8s %9s\n",
-                benches.front().name.c_str(), benches.front().runs.size(), "variant", "solved",
-                "time", "vs full", "regrasps", "path");
-  out << buf;
-  for (const SceneBench& b : benches) {
-    const Json s = summaryJson(b);
-    const double time = s["time_s"]["median"].get<double>();
-    const double fullTime = full["time_s"]["median"].get<double>();
-    std::snprintf(buf, sizeof buf, "  %-26s %3d/%-3zu %7.2f s %8.2fx %4.0f..%-3.0f %7.1f m%s\n",
-                  b.variant.c_str(), s["solved"].get<int>(), b.runs.size(), time,
-                  fullTime > 0 ? time / fullTime : 0.0, s["regrasps"]["min"].get<double>(),
-                  s["regrasps"]["max"].get<double>(), s["path_length_m_median"].get<double>(),
-                  s["invalid"].get<int>() ? "  INVALID PLANS" : "");
-    out << buf;
+void printRecord(const BenchRecord& record, bool ablation, std::ostream& out) {
+  if (!ablation) {
+    for (const SceneBench& b : record.benches) printSummary(b, record.threads, out);
+    return;
   }
-}
-
-std::string hostName() {
-  char buf[256] = {0};
-  if (::gethostname(buf, sizeof buf - 1) != 0) return "UNKNOWN";
-  return buf;
-}
-
-// OMPL's benchmark log format, so ompl_benchmark_statistics.py and Planner Arena can read it.
-std::string omplLog(const std::vector<SceneBench>& benches, const BenchArgs& args,
-                    const RegraspSettings& settings, const std::string& started,
-                    double totalSeconds) {
-  std::ostringstream out;
-  out << "Pivot version " << PIVOT_VERSION << "\n";
-  out << "Experiment " << (benches.size() == 1 ? benches[0].name : std::string("pivot")) << "\n";
-  out << "0 experiment properties\n";
-  out << "Running on " << hostName() << "\n";
-  out << "Starting at " << started << "\n";
-  out << "<<<|\n";
-  for (const std::string& s : args.scenes) out << "scene " << s << "\n";
-  out << "method " << (args.ablation ? "ablation" : args.planner.method) << ", seeds 1.."
-      << args.runs << ", " << args.threads << " threads\n";
-  out << "|>>>\n";
-  out << "<<<|\n" << std::thread::hardware_concurrency() << " hardware threads\n|>>>\n";
-  out << "1 is the random seed\n";
-  out << settings.time_limit_s << " seconds per run\n";
-  out << "0 MB per run\n";
-  out << args.runs << " runs per planner\n";
-  out << totalSeconds << " seconds spent to collect the data\n";
-  out << "1 enum type\n";
-  out << "status|solved|failed|timeout\n";
-  out << benches.size() << " planners\n";
-  for (const SceneBench& b : benches) {
-    std::string name = "pivot_" + b.variant + "_" + b.name;
-    std::replace(name.begin(), name.end(), ' ', '_');
-    std::replace(name.begin(), name.end(), '-', '_');
-    out << name << "\n";
-    out << "0 common properties\n";
-    out << "11 properties for each run\n";
-    out << "time REAL\nsolved BOOLEAN\nstatus ENUM\ncorrect solution BOOLEAN\nregrasps INTEGER\n"
-           "solution length REAL\ngraph states INTEGER\ngraph motions INTEGER\nregrasp links "
-           "INTEGER\n"
-           "collision checks INTEGER\nseed INTEGER\n";
-    out << b.runs.size() << " runs\n";
-    for (const RunResult& r : b.runs) {
-      const bool solved = r.status == PlanStatus::Solved;
-      out << r.time_s << "; " << (solved ? 1 : 0) << "; " << static_cast<int>(r.status) << "; ";
-      if (solved) {
-        out << (r.valid ? 1 : 0) << "; " << r.regrasps << "; " << r.length_m << "; ";
-      } else {
-        out << "; ; ; ";
-      }
-      out << r.object_nodes + r.grasp_nodes + r.walk_nodes << "; " << r.grasp_edges << "; "
-          << r.regrasp_links << "; " << r.collision_queries << "; " << r.seed << "; \n";
-    }
-    out << ".\n";
+  // Each scene's variants, the full method first.
+  for (std::size_t i = 0; i < record.benches.size();) {
+    std::size_t j = i + 1;
+    while (j < record.benches.size() && record.benches[j].variant != "full") ++j;
+    printAblation({record.benches.begin() + static_cast<std::ptrdiff_t>(i),
+                   record.benches.begin() + static_cast<std::ptrdiff_t>(j)},
+                  out);
+    i = j;
   }
-  return out.str();
 }
 
 int runBench(const BenchArgs& args) {
+  if (args.scenes.empty()) {
+    std::cerr << "bench: SCENE is required (or `pivot bench merge SHARD.json...`)\n";
+    return kBadInput;
+  }
   if (args.ablation && args.planner.method != "full") {
     std::cerr << "--ablation turns off the full method's additions one by one: it cannot run with "
                  "--planner "
               << args.planner.method << "\n";
+    return kBadInput;
+  }
+  BenchRecord record;
+  if (!parseShard(args.shard, record.shard_index, record.shard_count)) {
+    std::cerr << "--shard: expected K/N with 1 <= K <= N, got '" << args.shard << "'\n";
     return kBadInput;
   }
   try {
@@ -267,8 +152,11 @@ int runBench(const BenchArgs& args) {
   const std::time_t now = std::time(nullptr);
   char started[64];
   std::strftime(started, sizeof started, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
-  std::vector<SceneBench> benches;
-  RegraspSettings lastSettings;
+  record.method = args.ablation ? std::string("ablation") : args.planner.method;
+  record.threads = args.threads;
+  record.runs_per_scene = args.runs;
+  record.scene_files = args.scenes;
+  record.started = started;
   const bool tty = ::isatty(STDERR_FILENO);
   std::vector<Variant> variants;
   if (args.ablation) {
@@ -286,27 +174,33 @@ int runBench(const BenchArgs& args) {
   }
   for (const LoadedScene& loaded : scenes) {
     const Scene& scene = loaded.scene;
-    std::vector<SceneBench> sceneBenches;
     for (const Variant& variant : variants) {
       RegraspSettings settings = args.planner.settingsFor(scene);
       settings.without |= variant.without;
-      lastSettings = settings;
       SceneBench bench;
       bench.name = scene.name;
       bench.variant = variant.name;
-      bench.runs.resize(static_cast<std::size_t>(args.runs));
+      bench.time_limit_s = settings.time_limit_s;
+      // This shard's seeds of the scene bench.
+      std::vector<std::uint64_t> seeds;
+      for (int i = 1; i <= args.runs; ++i)
+        if (inShard(record.benches.size(), static_cast<std::uint64_t>(i), args.runs,
+                    record.shard_index, record.shard_count))
+          seeds.push_back(static_cast<std::uint64_t>(i));
+      bench.runs.resize(seeds.size());
+      const int count = static_cast<int>(seeds.size());
       std::atomic<int> next{0}, done{0};
       std::mutex progressMutex;
       const auto sceneStart = std::chrono::steady_clock::now();
       auto worker = [&] {
-        for (int i = next++; i < args.runs; i = next++) {
+        for (int i = next++; i < count; i = next++) {
           bench.runs[static_cast<std::size_t>(i)] =
-              runOne(scene, settings, static_cast<std::uint64_t>(i + 1));
+              runOne(scene, settings, seeds[static_cast<std::size_t>(i)]);
           const int d = ++done;
           if (tty) {
             std::lock_guard<std::mutex> lock(progressMutex);
             std::fprintf(stderr, "\r  %s, %s: %d/%d runs ", scene.name.c_str(),
-                         variant.name.c_str(), d, args.runs);
+                         variant.name.c_str(), d, count);
           }
         }
       };
@@ -316,57 +210,41 @@ int runBench(const BenchArgs& args) {
       if (tty) std::fprintf(stderr, "\r%70s\r", "");
       bench.wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - sceneStart).count();
-      if (!args.ablation) printSummary(bench, args, std::cout);
-      sceneBenches.push_back(std::move(bench));
+      if (!args.ablation) printSummary(bench, args.threads, std::cout);
+      record.benches.push_back(std::move(bench));
     }
-    if (args.ablation) printAblation(sceneBenches, std::cout);
-    for (SceneBench& b : sceneBenches) benches.push_back(std::move(b));
+    if (args.ablation)
+      printAblation({record.benches.end() - static_cast<std::ptrdiff_t>(variants.size()),
+                     record.benches.end()},
+                    std::cout);
   }
-  const double total =
+  record.total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - startClock).count();
+  return writeOutputs(record, args.json, args.omplLog);
+}
+
+struct MergeArgs {
+  std::vector<std::string> shards;
+  std::string json;
+  std::string omplLog;
+  bool quiet = false;
+};
+
+int runMerge(const MergeArgs& args) {
+  std::vector<BenchRecord> shards;
+  BenchRecord merged;
   try {
-    if (!args.json.empty()) {
-      Json doc = {{"format", "pivot-bench/1"},
-                  {"method", args.ablation ? std::string("ablation") : args.planner.method},
-                  {"threads", args.threads},
-                  {"runs_per_scene", args.runs}};
-      Json list = Json::array();
-      for (const SceneBench& b : benches) {
-        Json runs = Json::array();
-        for (const RunResult& r : b.runs)
-          runs.push_back({{"seed", r.seed},
-                          {"status", statusName(r.status)},
-                          {"valid", r.valid},
-                          {"time_s", r.time_s},
-                          {"regrasps", r.regrasps},
-                          {"path_length_m", r.length_m},
-                          {"motion_time_s", r.motion_s},
-                          {"object_nodes", r.object_nodes},
-                          {"grasp_nodes", r.grasp_nodes},
-                          {"regrasp_links", r.regrasp_links},
-                          {"walk_nodes", r.walk_nodes},
-                          {"queries", r.collision_queries},
-                          {"visibility_end", r.visibility_end},
-                          {"message", r.message}});
-        list.push_back({{"scene", b.name},
-                        {"variant", b.variant},
-                        {"summary", summaryJson(b)},
-                        {"runs", runs}});
-      }
-      doc["scenes"] = list;
-      writeFileAtomically(args.json, dumpJson(doc, 1) + "\n");
-    }
-    if (!args.omplLog.empty())
-      writeFileAtomically(args.omplLog, omplLog(benches, args, lastSettings, started, total));
+    if (!args.json.empty()) checkWritable(args.json);
+    if (!args.omplLog.empty()) checkWritable(args.omplLog);
+    for (const std::string& file : args.shards)
+      shards.push_back(benchFromJson(parseJsonFile(file), file));
+    merged = mergeShards(shards, args.shards);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;
   }
-  for (const SceneBench& b : benches)
-    for (const RunResult& r : b.runs)
-      if (r.status == PlanStatus::Solved && !r.valid)
-        return kNotSolved;  // never hide an invalid plan
-  return kOk;
+  if (!args.quiet) printRecord(merged, merged.method == "ablation", std::cout);
+  return writeOutputs(merged, args.json, args.omplLog);
 }
 
 }  // namespace
@@ -376,7 +254,7 @@ void addBenchCommand(CLI::App& app, CommandRun& run) {
   CLI::App* sub = app.add_subcommand("bench",
                                      "Plan each scene with seeds 1..N and print success rate, "
                                      "times, regrasps, path length and counts");
-  sub->add_option("SCENE", args->scenes, "pivot-scene/1 files")->required();
+  sub->add_option("SCENE", args->scenes, "pivot-scene/1 files");
   sub->add_option("--runs", args->runs, "seeds 1..N per scene")
       ->capture_default_str()
       ->check(integerIn(1, 1000000));
@@ -391,7 +269,25 @@ void addBenchCommand(CLI::App& app, CommandRun& run) {
   sub->add_option(
       "--ompl-log", args->omplLog,
       "write OMPL's benchmark log format here (for ompl_benchmark_statistics.py, Planner Arena)");
-  sub->callback([&run, args] { run = [args] { return runBench(*args); }; });
+  sub->add_option("--shard", args->shard,
+                  "K/N: run only the K-th of N shares of the (scene, variant, seed) grid, for a "
+                  "job array; `pivot bench merge` joins the shards' --json files");
+  sub->callback([&run, args, sub] {
+    if (sub->get_subcommands().empty()) run = [args] { return runBench(*args); };
+  });
+
+  auto merge = std::make_shared<MergeArgs>();
+  CLI::App* join = sub->add_subcommand(
+      "merge",
+      "Join the --json files of `pivot bench --shard K/N` runs (all N of them) into what one "
+      "run would have written: the summaries printed, --json and --ompl-log as bench writes "
+      "them (exit 0, 1 when a run's plan was not valid, 2 bad input)");
+  join->add_option("SHARD", merge->shards, "pivot-bench/1 files of shards 1..N, any order")
+      ->required();
+  join->add_option("--json", merge->json, "write the merged runs and summaries as JSON here");
+  join->add_option("--ompl-log", merge->omplLog, "write OMPL's benchmark log format here");
+  join->add_flag("--quiet", merge->quiet, "print no summaries");
+  join->callback([&run, merge] { run = [merge] { return runMerge(*merge); }; });
 }
 
 }  // namespace pivot::app
