@@ -8,6 +8,7 @@ add_library(pivot_render
   ImageCompare.cpp
   Layers.cpp
   Legend.cpp
+  OffscreenView.cpp
   OrbitCamera.cpp
   Png.cpp
   RoadmapGeometry.cpp

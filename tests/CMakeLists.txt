@@ -145,11 +145,18 @@ add_test(NAME bench_render_smoke
 add_test(NAME cli_tests
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
 
-# Python tests (pytest): exports read by the csv module and networkx.
+# Python tests (pytest): the module, and exports read by the csv module and networkx. -rs
+# prints why a test was skipped (the module's, in a build without it).
+if(PIVOT_PYTHON)
+  set(PIVOT_PYTHON_ENV "PIVOT_PYTHON_MODULE=ON;PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+else()
+  set(PIVOT_PYTHON_ENV "PIVOT_PYTHON_MODULE=OFF")
+endif()
 add_test(NAME python_tests
-  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
+          ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(python_tests PROPERTIES
-  ENVIRONMENT "PIVOT=$<TARGET_FILE:pivot>;PIVOT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  ENVIRONMENT "PIVOT=$<TARGET_FILE:pivot>;PIVOT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;${PIVOT_PYTHON_ENV}")
 
 # GCC 12 reports a false -Wrestrict inside std::string for this file (GCC bug 105329).
 set_source_files_properties(unit/SceneErrorTest.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

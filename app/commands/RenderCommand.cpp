@@ -12,12 +12,8 @@
 #include "plan/PlanJson.h"
 #include "plan/PlanPlayback.h"
 #include "plan/PlanValidator.h"
-#include "render/EglContext.h"
-#include "render/OrbitCamera.h"
+#include "render/OffscreenView.h"
 #include "render/Png.h"
-#include "render/RobotGeometry.h"
-#include "render/SceneRenderer.h"
-#include "render/TopCamera.h"
 #include "scene/AtomicFile.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceJson.h"
@@ -178,35 +174,14 @@ int runRender(const RenderArgs& args) {
     }
   }
 
-  std::unique_ptr<render::EglContext> context;
-  if (render::Status s = render::EglContext::create(*size, context); !s.ok()) {
-    if (s.code != render::Status::Code::NoDisplay) {
-      std::cerr << "pivot render: " << s.message << "\n";
-      return kBadInput;
-    }
-    std::cerr << "pivot render: cannot render headless: " << s.message
-              << "; install the Debian packages libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0"
-              << "\n";
-    return kNoDisplay;
-  }
-  // The robot model standing where the plan has the robot at --time; its footprint when the
-  // scene's model cannot be read (a warning, as for planning).
-  render::DrawList robotBody;
-  std::optional<Eigen::Isometry3d> boxPose;
-  bool robotContacts = false;
+  // The robot model: the motion's, or the scene's to stand at the plan's --time (its footprint
+  // when that cannot be read, a warning as for planning).
+  std::optional<RobotModel> model;
   if (motion && layers.has(render::Layer::Robot)) {
-    // The motion's frame at --time: the robot as the whole-body motion has it, the box tilted.
-    const MotionFrame& frame = frameAt(*motion, args.time.value_or(0.0));
-    boxPose = frame.object;
     try {
       const auto urdf = resolveScenePath(scene, motion->robot);
       if (!urdf) throw InputError(args.motion + ": robot: file '" + motion->robot + "' not found");
-      const RobotModel model = RobotModel::load(*urdf);
-      std::vector<bool> contacts;
-      if (layers.has(render::Layer::Contacts))
-        contacts = linksInContact(scene, loaded->world, model, *motion, frame);
-      render::RobotGeometry(model).build(*motion, frame, robotBody, &contacts);
-      robotContacts = std::find(contacts.begin(), contacts.end(), true) != contacts.end();
+      model = RobotModel::load(*urdf);
     } catch (const InputError& e) {
       std::cerr << "pivot render: " << e.what() << "\n";
       return kBadInput;
@@ -216,41 +191,32 @@ int runRender(const RenderArgs& args) {
     try {
       if (!urdf)
         throw InputError(args.scene + ": robot.model: file '" + scene.robot.model + "' not found");
-      const RobotModel model = RobotModel::load(*urdf);
-      const render::RobotGeometry body(model);
-      const Eigen::VectorXd q = render::standingConfiguration(model);
-      const PlanState state = PlanPlayback(*plan).at(*args.time);
-      body.build(render::standingBase(model, q, state.robot), q, robotBody);
+      model = RobotModel::load(*urdf);
     } catch (const InputError& e) {
       std::cerr << "pivot render: warning: " << e.what() << "; drawing the robot's footprint\n";
     }
   }
 
-  render::Frame frame;
-  frame.scene = &scene;
-  frame.robot = robotBody.empty() ? nullptr : &robotBody;
-  frame.robotContacts = robotContacts;
-  frame.plan = plan ? &*plan : nullptr;
-  frame.roadmaps = roadmaps ? &*roadmaps : nullptr;
-  frame.turningRadius = trace ? trace->header.turning_radius : scene.planner.turning_radius;
-  frame.time = motion ? std::nullopt : args.time;
-  frame.box = boxPose;
-  frame.layers = layers;
-  frame.footprints = &loaded->world.footprints();
-  // The renderer's GL objects go before the context that owns them.
-  std::unique_ptr<render::SceneRenderer> renderer;
+  render::OffscreenView view;
+  view.scene = &scene;
+  view.world = &loaded->world;
+  view.plan = plan ? &*plan : nullptr;
+  view.roadmaps = roadmaps ? &*roadmaps : nullptr;
+  if (trace) view.turningRadius = trace->header.turning_radius;
+  view.motion = motion ? &*motion : nullptr;
+  view.time = args.time;
+  view.model = model ? &*model : nullptr;
+  view.layers = layers;
+  view.perspective = args.camera == "perspective";
+  view.size = *size;
   render::Image image;
-  render::Status s = render::SceneRenderer::create(renderer);
-  if (s.ok()) {
-    const render::CameraView camera =
-        args.camera == "top"
-            ? render::TopCamera::frame(scene.bounds, *size, 0.05, {0, renderer->legendWidth(frame)})
-                  .view()
-            : render::OrbitCamera::frame(scene.bounds, *size).view();
-    s = renderer->draw(*context, camera, frame);
+  render::Status s = render::renderOffscreen(view, image);
+  if (s.code == render::Status::Code::NoDisplay) {
+    std::cerr << "pivot render: cannot render headless: " << s.message
+              << "; install the Debian packages libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0"
+              << "\n";
+    return kNoDisplay;
   }
-  if (s.ok()) s = context->readPixels(image);
-  renderer.reset();
   if (!s.ok()) {
     std::cerr << "pivot render: " << s.message << "\n";
     return kBadInput;

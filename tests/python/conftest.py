@@ -7,7 +7,7 @@ import pytest
 
 
 @pytest.fixture(scope="session")
-def pivot():
+def pivot_exe():
     exe = os.environ.get("PIVOT")
     if not exe:
         pytest.fail("PIVOT is not set: run these tests through ctest, which sets it")

@@ -18,23 +18,23 @@ def without_timings(doc):
 
 
 @pytest.fixture(scope="module")
-def benches(pivot, source, tmp_path_factory):
+def benches(pivot_exe, source, tmp_path_factory):
     out = tmp_path_factory.mktemp("bench")
     scenes = [source / "scenes/open_room.json", source / "scenes/one_passage.json"]
-    run(pivot, "bench", *scenes, "--runs", "4", "--json", out / "whole.json",
+    run(pivot_exe, "bench", *scenes, "--runs", "4", "--json", out / "whole.json",
         "--ompl-log", out / "whole.log")
     for k in (1, 2, 3):
-        run(pivot, "bench", *scenes, "--runs", "4", "--shard", f"{k}/3",
+        run(pivot_exe, "bench", *scenes, "--runs", "4", "--shard", f"{k}/3",
             "--json", out / f"shard{k}.json")
     return out
 
 
-def test_merged_shards_equal_one_run_apart_from_timings(pivot, benches):
+def test_merged_shards_equal_one_run_apart_from_timings(pivot_exe, benches):
     shards = [json.loads((benches / f"shard{k}.json").read_text()) for k in (1, 2, 3)]
     # Each shard holds a share of the runs, none twice.
     counts = [sum(len(s["runs"]) for s in shard["scenes"]) for shard in shards]
     assert sum(counts) == 8 and all(c > 0 for c in counts)
-    summary = run(pivot, "bench", "merge", benches / "shard3.json", benches / "shard1.json",
+    summary = run(pivot_exe, "bench", "merge", benches / "shard3.json", benches / "shard1.json",
                   benches / "shard2.json", "--json", benches / "merged.json",
                   "--ompl-log", benches / "merged.log")
     assert "open_room (full, 4 runs" in summary and "one_passage (full, 4 runs" in summary
@@ -45,12 +45,12 @@ def test_merged_shards_equal_one_run_apart_from_timings(pivot, benches):
     assert [r["seed"] for r in merged["scenes"][1]["runs"]] == [1, 2, 3, 4]
 
 
-def test_merge_refuses_a_missing_or_repeated_shard(pivot, benches):
+def test_merge_refuses_a_missing_or_repeated_shard(pivot_exe, benches):
     import subprocess
-    r = subprocess.run([pivot, "bench", "merge", benches / "shard1.json", benches / "shard2.json"],
+    r = subprocess.run([pivot_exe, "bench", "merge", benches / "shard1.json", benches / "shard2.json"],
                        capture_output=True, text=True)
     assert r.returncode == 2 and "shard 3/3 is missing" in r.stderr
-    r = subprocess.run([pivot, "bench", "merge", benches / "shard1.json", benches / "shard1.json",
+    r = subprocess.run([pivot_exe, "bench", "merge", benches / "shard1.json", benches / "shard1.json",
                         benches / "shard2.json"], capture_output=True, text=True)
     assert r.returncode == 2 and "shard 1/3 is given twice" in r.stderr
 

@@ -11,25 +11,25 @@ from conftest import run
 
 
 @pytest.fixture(scope="module")
-def planned(pivot, source, tmp_path_factory):
+def planned(pivot_exe, source, tmp_path_factory):
     out = tmp_path_factory.mktemp("planned")
-    run(pivot, "plan", source / "scenes/one_passage.json", "--seed", "1", "--quiet",
+    run(pivot_exe, "plan", source / "scenes/one_passage.json", "--seed", "1", "--quiet",
         "--out", out / "plan.json", "--trace", out / "trace.json")
     return out
 
 
 @pytest.fixture(scope="module")
-def corridor_motion(pivot, source, tmp_path_factory):
+def corridor_motion(pivot_exe, source, tmp_path_factory):
     out = tmp_path_factory.mktemp("motion")
     data = source / "tests/data"
-    run(pivot, "motion", data / "corridor.json", data / "corridor_plan.json",
+    run(pivot_exe, "motion", data / "corridor.json", data / "corridor_plan.json",
         "--out", out / "motion.json")
-    run(pivot, "export", out / "motion.json", "--out", out / "tables")
+    run(pivot_exe, "export", out / "motion.json", "--out", out / "tables")
     return out
 
 
-def test_trace_roadmaps_load_in_networkx_with_every_node_and_edge(pivot, planned):
-    run(pivot, "export", planned / "trace.json", "--out", planned / "roadmaps.graphml")
+def test_trace_roadmaps_load_in_networkx_with_every_node_and_edge(pivot_exe, planned):
+    run(pivot_exe, "export", planned / "trace.json", "--out", planned / "roadmaps.graphml")
     g = nx.read_graphml(planned / "roadmaps.graphml")
     trace = json.loads((planned / "trace.json").read_text())
     nodes = collections.Counter()
@@ -56,15 +56,15 @@ def test_trace_roadmaps_load_in_networkx_with_every_node_and_edge(pivot, planned
     assert plain and all(d["from_grasp"] == -1 for d in plain)
 
 
-def test_trace_prefix_has_the_roadmaps_as_they_stood(pivot, planned):
-    run(pivot, "export", planned / "trace.json", "--out", planned / "early.graphml",
+def test_trace_prefix_has_the_roadmaps_as_they_stood(pivot_exe, planned):
+    run(pivot_exe, "export", planned / "trace.json", "--out", planned / "early.graphml",
         "--events", "200")
     g = nx.read_graphml(planned / "early.graphml")
     assert 0 < g.number_of_nodes() and all(d["event"] < 200 for _, d in g.nodes(data=True))
 
 
-def test_plan_csv_has_every_sample(pivot, planned):
-    run(pivot, "export", planned / "plan.json", "--out", planned / "plan.csv")
+def test_plan_csv_has_every_sample(pivot_exe, planned):
+    run(pivot_exe, "export", planned / "plan.json", "--out", planned / "plan.csv")
     plan = json.loads((planned / "plan.json").read_text())
     with open(planned / "plan.csv", newline="") as f:
         rows = list(csv.DictReader(f))

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <optional>
+
+#include "collision/CollisionWorld.h"
+#include "motion/Motion.h"
+#include "plan/Plan.h"
+#include "render/Image.h"
+#include "render/Layers.h"
+#include "render/RenderContext.h"
+#include "render/Status.h"
+#include "robot/RobotModel.h"
+#include "scene/Scene.h"
+#include "trace/TraceReplay.h"
+
+namespace pivot::render {
+
+/// One picture of a scene, drawn headless: what `pivot render` and the Python module draw.
+struct OffscreenView {
+  const Scene* scene = nullptr;           ///< required
+  const CollisionWorld* world = nullptr;  ///< required: footprints, and link contacts
+  const Plan* plan = nullptr;
+  /// A trace step and the trace's turning radius (the scene's when there is no trace).
+  const RoadmapState* roadmaps = nullptr;
+  std::optional<double> turningRadius;
+  /// With a motion: its frame at `time` (0 by default), the robot as the motion has it and
+  /// the box tilted. Without one, `time` is a playback time on the plan, where the robot
+  /// stands in its standing posture.
+  const Motion* motion = nullptr;
+  std::optional<double> time;
+  /// The robot model to draw: the motion's, or the scene's for a plan at a time. Without one
+  /// the robot is drawn as its footprint.
+  const RobotModel* model = nullptr;
+  LayerSet layers = LayerSet::defaults();
+  bool perspective = false;  ///< the orbit camera; the top camera otherwise
+  Size size{1280, 720};
+};
+
+/// Draws the view into an EGL context of its own. Status NoDisplay when there is no EGL
+/// display; other failures say what failed.
+Status renderOffscreen(const OffscreenView& view, Image& out);
+
+}  // namespace pivot::render
