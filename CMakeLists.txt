@@ -4,6 +4,7 @@ project(pivot VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -22,11 +23,14 @@ option(PIVOT_PYTHON "Build the Python module (pybind11)" ${PIVOT_PYTHON_DEFAULT}
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_compile_options(-Wall -Wextra)
+# Flags a program built against these libraries needs too (tests/install's consumer).
+set(PIVOT_CONSUMER_FLAGS "")
 if(PIVOT_SANITIZE)
   # Undefined behaviour stops the program, so a test or a fuzzer sees it as a failure.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  string(APPEND PIVOT_CONSUMER_FLAGS " -fsanitize=address,undefined")
 endif()
 if(PIVOT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -34,6 +38,7 @@ if(PIVOT_FUZZ)
   endif()
   # Coverage for libFuzzer in every library; only the fuzz targets link libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link)
+  string(APPEND PIVOT_CONSUMER_FLAGS " -fsanitize=fuzzer-no-link")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -69,6 +74,8 @@ add_subdirectory(app)
 if(PIVOT_PYTHON)
   add_subdirectory(python)
 endif()
+
+include(cmake/Install.cmake)
 
 if(PIVOT_BUILD_TESTS)
   enable_testing()

@@ -10,6 +10,7 @@ add_executable(pivot
   commands/DemoCommand.cpp
   commands/ExportCommand.cpp
   commands/GuiCommand.cpp
+  gui/BalanceChart.cpp
   gui/EditGeometry.cpp
   gui/GuiApp.cpp
   gui/GuiPanels.cpp

@@ -38,6 +38,13 @@ std::filesystem::path findProjectFile(const std::filesystem::path& file) {
   if (file.is_absolute() || std::filesystem::exists(file, ec)) return file;
   const std::filesystem::path inSource = std::filesystem::path(PIVOT_SOURCE_DIR) / file;
   if (std::filesystem::exists(inSource, ec)) return inSource;
+  // Installed: <prefix>/bin/pivot beside <prefix>/share/pivot.
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / "share" / "pivot" / file;
+    if (std::filesystem::exists(installed, ec)) return installed;
+  }
   return file;
 }
 

@@ -27,7 +27,7 @@ void warnIfOtherScene(const std::string& file, const std::string& madeFor, const
                       std::ostream& err);
 
 /// Finds a file of the project (a reference scene, an asset): as given, else in the source tree
-/// this executable was built from.
+/// this executable was built from, else in <prefix>/share/pivot beside an installed executable.
 std::filesystem::path findProjectFile(const std::filesystem::path& file);
 
 }  // namespace pivot::app

@@ -53,7 +53,8 @@ add_library(pivot_planner
   export/PlanCsv.cpp
   export/RoadmapGraphMl.cpp
 )
-target_include_directories(pivot_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pivot_planner PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pivot>)
 target_link_libraries(pivot_planner
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fcl assimp::assimp)

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <pybind11/pybind11.h>
 
@@ -20,6 +22,10 @@ py::object toPython(const Json& value);
 /// The robot model a scene names, found as `pivot motion` finds it; throws InputError naming
 /// the scene's robot.model when it cannot.
 std::shared_ptr<const RobotModel> sceneRobot(const Scene& scene);
+
+/// Where the project's files (assets, scenes) are: the source tree the module was built from,
+/// and <prefix>/share/pivot when it is installed in <prefix>/lib/python3/dist-packages.
+std::vector<std::filesystem::path> projectDirs();
 
 /// A scene's collision world after checking it as `pivot check` does; throws InputError with
 /// one line per error (warnings are not errors).

@@ -44,7 +44,11 @@ std::shared_ptr<const RobotModel> motionRobot(const Motion& motion,
                                               const Scene* scene) {
   auto urdf = findBeside(file, motion.robot);
   if (!urdf && scene) urdf = resolveScenePath(*scene, motion.robot);
-  if (!urdf) urdf = findBeside(std::filesystem::path(PIVOT_SOURCE_DIR) / "README.md", motion.robot);
+  for (const std::filesystem::path& dir : projectDirs()) {
+    std::error_code ec;
+    if (!urdf && std::filesystem::is_regular_file(dir / motion.robot, ec))
+      urdf = dir / motion.robot;
+  }
   if (!urdf)
     throw InputError(file.string() + ": robot: file '" + motion.robot +
                      "' not found (looked beside the motion, in the folders above it, beside the "

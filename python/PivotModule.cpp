@@ -1,5 +1,7 @@
 // The Python module `pivot`: scenes, planning, validation, traces, whole-body motion and
 // headless pictures, with results as NumPy arrays. docs/python.md documents it.
+#include <dlfcn.h>
+
 #include <pybind11/pybind11.h>
 
 #include "Bindings.h"
@@ -18,6 +20,19 @@ std::shared_ptr<const RobotModel> sceneRobot(const Scene& scene) {
     throw InputError(scene.source.string() + ": robot.model: file '" + scene.robot.model +
                      "' not found");
   return std::make_shared<const RobotModel>(RobotModel::load(*urdf));
+}
+
+std::vector<std::filesystem::path> projectDirs() {
+  std::vector<std::filesystem::path> dirs{PIVOT_SOURCE_DIR};
+  Dl_info info;
+  if (::dladdr(reinterpret_cast<void*>(&projectDirs), &info) != 0 && info.dli_fname)
+    dirs.push_back(std::filesystem::path(info.dli_fname)
+                       .parent_path()
+                       .parent_path()
+                       .parent_path()
+                       .parent_path() /
+                   "share" / "pivot");
+  return dirs;
 }
 
 CollisionWorld checkedWorld(const Scene& scene) {

@@ -19,7 +19,8 @@ add_library(pivot_render
   TopCamera.cpp
 )
 # Included as "render/EglContext.h", so a reader sees which library a header is from.
-target_include_directories(pivot_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(pivot_render PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pivot>)
 target_link_libraries(pivot_render
   PUBLIC pivot_planner
   PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG PkgConfig::IMGUI glfw)

@@ -158,5 +158,11 @@ add_test(NAME python_tests
 set_tests_properties(python_tests PROPERTIES
   ENVIRONMENT "PIVOT=$<TARGET_FILE:pivot>;PIVOT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;${PIVOT_PYTHON_ENV}")
 
+# The installed tree used from outside: find_package(Pivot), the command, the module.
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE} $<IF:$<BOOL:${PIVOT_PYTHON}>,ON,OFF>
+          ${CMAKE_CXX_COMPILER} "${PIVOT_CONSUMER_FLAGS}")
+
 # GCC 12 reports a false -Wrestrict inside std::string for this file (GCC bug 105329).
 set_source_files_properties(unit/SceneErrorTest.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "BalanceChart.h"
 #include "PlannerJob.h"
 #include "SceneHistory.h"
 #include "collision/CollisionWorld.h"
@@ -92,6 +93,8 @@ struct GuiState {
 
   // Playback.
   double time = 0.0;
+  /// The CoM and ZMP strip chart as last drawn (a script can expect it).
+  BalanceWindow balance;
   bool playing = false;
   double speed = 1.0;
   bool loop = false;

@@ -600,6 +600,8 @@ void GuiApp::playbackPanel() {
                 f.grasp ? "holding the box" : "hands free");
     ImGui::Text("CoM (%.2f, %.2f, %.2f)  ZMP (%.2f, %.2f)", f.com.x(), f.com.y(), f.com.z(),
                 f.zmp.x(), f.zmp.y());
+    state_.balance = balanceWindow(*motion, state_.time, 3.0, 240);
+    drawBalanceChart(state_.balance);
     bool contacts = state_.layers.has(render::Layer::Contacts);
     if (ImGui::Checkbox("links touching in red", &contacts))
       state_.layers.set(render::Layer::Contacts, contacts);

@@ -364,6 +364,15 @@ int HeadlessRun::expect(const ScriptAction& a) {
                                                                      : "edge";
     if (got != e->string()) return fail(a, "the current event is " + got);
   }
+  if (auto b = r.find("balance_chart")) {
+    // The strip chart drawn around the playback time, with the CoM at the present at 0.
+    const BalanceWindow& w = s.balance;
+    const bool drawn =
+        !w.t.empty() && std::abs(w.now_s - s.time) < 1e-9 && w.from_s <= s.time && s.time <= w.to_s;
+    if (b->boolean() != drawn)
+      return fail(a, drawn ? "the CoM and ZMP chart is drawn"
+                           : "no CoM and ZMP chart around the playback time");
+  }
   if (auto t = r.find("playback_time")) {
     const double lo = t->at(std::size_t{0}).number(), hi = t->at(std::size_t{1}).number();
     if (s.time < lo || s.time > hi)
