@@ -26,8 +26,12 @@ install(DIRECTORY assets scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/pivot)
 install(DIRECTORY docs examples DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 if(PIVOT_PYTHON)
-  # Debian's place for modules of its python3 outside the distribution's own packages.
-  install(TARGETS pivot_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+  # <prefix>/lib/python3.11/dist-packages is on Debian's python3 path for both /usr/local (a
+  # cmake --install) and /usr (the package).
+  set(PIVOT_PYTHON_INSTALL_DIR
+      lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
+      CACHE STRING "where the Python module goes, relative to the install prefix")
+  install(TARGETS pivot_python LIBRARY DESTINATION ${PIVOT_PYTHON_INSTALL_DIR})
 endif()
 
 set(CPACK_GENERATOR DEB)

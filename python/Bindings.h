@@ -24,7 +24,7 @@ py::object toPython(const Json& value);
 std::shared_ptr<const RobotModel> sceneRobot(const Scene& scene);
 
 /// Where the project's files (assets, scenes) are: the source tree the module was built from,
-/// and <prefix>/share/pivot when it is installed in <prefix>/lib/python3/dist-packages.
+/// and <prefix>/share/pivot when it is installed in <prefix>/lib/python3.X/dist-packages.
 std::vector<std::filesystem::path> projectDirs();
 
 /// A scene's collision world after checking it as `pivot check` does; throws InputError with

@@ -32,7 +32,7 @@ echo "$out"
 case "$out" in *"one_passage: solved, 1 regrasps, valid, drawn 160x100"*) ;; *) echo "unexpected: $out"; exit 1 ;; esac
 
 if [ "$module" = ON ]; then
-  PYTHONPATH="$prefix/lib/python3/dist-packages" "$python" -c "
+  PYTHONPATH=$(echo "$prefix"/lib/python3*/dist-packages) "$python" -c "
 import pivot
 s = pivot.load_scene('$prefix/share/pivot/scenes/open_room.json')
 print('python:', pivot.__file__.startswith('$prefix'), s.name)

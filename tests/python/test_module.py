@@ -199,11 +199,13 @@ def test_render_draws_what_it_is_given(one_passage, planned):
         pivot.render(one_passage, camera="side")
 
 
-def test_example_plans_moves_and_plots(source, tmp_path):
-    env = dict(os.environ)
+def test_example_plans_moves_and_plots(pivot_exe, source, tmp_path):
+    bench = tmp_path / "bench.json"
+    run(pivot_exe, "bench", source / "scenes/open_room.json", "--runs", "2", "--json", bench)
     r = subprocess.run([sys.executable, source / "examples/plan_move_plot.py",
-                        source / "scenes/open_room.json", "--out", tmp_path],
-                       capture_output=True, text=True, env=env)
+                        source / "scenes/open_room.json", "--out", tmp_path, "--bench", bench],
+                       capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    for name in ("scene.png", "zmp_top.png", "com_zmp.png", "joints.png"):
+    assert "open_room: solved with 0 regrasps" in r.stdout
+    for name in ("scene.png", "zmp_top.png", "com_zmp.png", "joints.png", "bench.png"):
         assert (tmp_path / name).stat().st_size > 10000, name
