@@ -19,6 +19,7 @@ add_executable(pivot
   gui/KeyTaps.cpp
   gui/PlannerJob.cpp
   gui/SceneHistory.cpp
+  gui/WindowEvents.cpp
   commands/MotionCommand.cpp
   commands/PlanCommand.cpp
   commands/RenderCommand.cpp

@@ -73,13 +73,16 @@ add_test(NAME gui_cancel_crowded_scene
 add_test(NAME gui_window_smoke_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
           $<TARGET_FILE:pivot> gui --frames 120 ${PROJECT_SOURCE_DIR}/scenes/two_passages.json)
+add_test(NAME gui_idle_under_xvfb
+  COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
+          ${CMAKE_CURRENT_SOURCE_DIR}/gui/idle.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
 add_test(NAME gui_key_taps_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
           ${CMAKE_CURRENT_SOURCE_DIR}/gui/key_taps.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
 if(PIVOT_SANITIZE)
   # A library the window loads and unloads before exit leaves strings LeakSanitizer can only
   # report as "<unknown module>" (none of our frames): leaks are not checked for these tests.
-  set_tests_properties(gui_window_smoke_under_xvfb gui_key_taps_under_xvfb
+  set_tests_properties(gui_window_smoke_under_xvfb gui_key_taps_under_xvfb gui_idle_under_xvfb
                        PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
   # At this test's exit LeakSanitizer's own tracer dies (SIGSEGV reading the main thread's
   # dynamic TLS, whose recorded bounds are garbage) before it checks anything; with leak checks

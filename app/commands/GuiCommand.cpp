@@ -18,6 +18,7 @@ struct GuiArgs {
   std::string out = "gui-snapshots";
   std::string size = "1280x800";
   int frames = 0;
+  double quitAfter = 0.0;
 };
 
 int runGui(const GuiArgs& args) {
@@ -48,7 +49,7 @@ int runGui(const GuiArgs& args) {
     std::cerr << "pivot gui: --script runs only with --headless\n";
     return kBadInput;
   }
-  return runDesktopGui(scene, size, args.frames, std::cerr);
+  return runDesktopGui(scene, size, args.frames, args.quitAfter, std::cerr);
 }
 
 }  // namespace
@@ -68,6 +69,10 @@ void addGuiCommand(CLI::App& app, CommandRun& run) {
   sub->add_option("--frames", args->frames,
                   "quit after this many frames (0: when the user quits); for smoke tests")
       ->check(integerIn(0, 1000000000));
+  sub->add_option("--quit-after", args->quitAfter,
+                  "quit after this many seconds and say how many frames were drawn (the window "
+                  "draws only on input or while something moves); for tests")
+      ->check(positiveUpTo(86400.0));
   sub->callback([&run, args] { run = [args] { return runGui(*args); }; });
 }
 

@@ -73,6 +73,10 @@ GuiApp::~GuiApp() {
   renderer_.reset();
 }
 
+bool GuiApp::animating() const {
+  return state_.playing || state_.job.pending() || state_.motionJob.valid();
+}
+
 bool GuiApp::open(const std::filesystem::path& file) {
   try {
     Scene scene = loadScene(file);

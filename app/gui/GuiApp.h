@@ -112,6 +112,10 @@ struct GuiState {
   bool quit = false;
   std::optional<std::filesystem::path> openRequested;  ///< waiting for "discard changes?"
   bool screenshotRequested = false;
+  /// The window's latest frame: how long it took to build and draw, ms, and the frame rate
+  /// while frames follow each other (0 when the window slept before it).
+  double frameMs = 0.0;
+  double fps = 0.0;
   std::filesystem::path screenshotFolder = ".";
   int screenshots = 0;
 
@@ -135,6 +139,9 @@ class GuiApp {
   void buildUi(double dt);
   /// Draws the scene into the context (before ImGui's draw data goes on top).
   render::Status drawViewport();
+  /// Something changes without input: playback running, the planner or the motion generator
+  /// at work. Otherwise the window may sleep until the next event.
+  bool animating() const;
 
   GuiState& state() { return state_; }
   const GuiState& state() const { return state_; }

@@ -701,6 +701,13 @@ void GuiApp::bottomBar() {
     // Close to the robot in playback, the whole room otherwise.
     if (state_.perspective && state_.mode == GuiMode::Playback) state_.orbit.distance = 5.0;
   }
+  if (state_.frameMs > 0.0) {
+    ImGui::SameLine();
+    if (animating() && state_.fps > 0.0)
+      ImGui::TextDisabled("%.0f fps, frame %.0f ms", state_.fps, state_.frameMs);
+    else
+      ImGui::TextDisabled("drawn on input, frame %.0f ms", state_.frameMs);
+  }
   ImGui::End();
 }
 

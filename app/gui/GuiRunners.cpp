@@ -16,6 +16,7 @@
 #include "GuiKeys.h"
 #include "GuiScript.h"
 #include "KeyTaps.h"
+#include "WindowEvents.h"
 #include "render/EglContext.h"
 #include "render/GlfwWindow.h"
 #include "render/ImageCompare.h"
@@ -49,7 +50,7 @@ bool writeScreenshot(GuiState& state, const render::Image& image, std::ostream& 
 }  // namespace
 
 int runDesktopGui(const std::filesystem::path& scene, render::Size size, int frames,
-                  std::ostream& err) {
+                  double quitAfter_s, std::ostream& err) {
   std::unique_ptr<render::GlfwWindow> window;
   if (render::Status s = render::GlfwWindow::create("Pivot", size, window); !s.ok()) {
     err << "pivot gui: " << s.message
@@ -62,6 +63,7 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
   int status = kOk;
   {
     KeyTaps taps(window->handle());
+    const WindowEvents events(window->handle());
     std::unique_ptr<GuiApp> app;
     try {
       app = std::make_unique<GuiApp>(*window, scene);
@@ -69,16 +71,40 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
       err << e.what() << "\n";
       status = kBadInput;
     }
-    auto last = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    const auto started = Clock::now();
+    auto last = started;
+    // Frames drawn after the last event: ImGui needs a few to settle (hover, a tap's release).
+    constexpr int kSettleFrames = 3;
+    int settle = kSettleFrames;
+    int drawn = 0;
+    bool slept = true;
     for (int frame = 0; app && !app->state().quit && (frames <= 0 || frame < frames); ++frame) {
       taps.beginFrame();
-      glfwPollEvents();
+      const std::uint64_t seen = events.count();
+      if (app->animating() || taps.busy() || settle > 0) {
+        glfwPollEvents();
+        slept = false;
+      } else {
+        // Nothing changes until an event comes: sleep (waking now and then only to check
+        // --quit-after; a smoke test's --frames draws every frame).
+        glfwWaitEventsTimeout(frames > 0 ? 0.02 : 0.25);
+        slept = true;
+      }
+      settle = events.count() != seen ? kSettleFrames : std::max(0, settle - 1);
       if (window->shouldClose()) {
         glfwSetWindowShouldClose(window->handle(), GLFW_FALSE);
         app->state().quitRequested = true;
       }
-      const auto now = std::chrono::steady_clock::now();
-      const double dt = std::chrono::duration<double>(now - last).count();
+      if (quitAfter_s > 0.0 &&
+          std::chrono::duration<double>(Clock::now() - started).count() >= quitAfter_s)
+        break;
+      if (slept && events.count() == seen && frames <= 0) continue;  // woken by the timeout
+      const auto now = Clock::now();
+      const double elapsed = std::chrono::duration<double>(now - last).count();
+      app->state().fps = slept ? 0.0 : 1.0 / std::max(1e-6, elapsed);
+      // A frame after a sleep is not a long frame: playback must not jump.
+      const double dt = std::min(0.1, elapsed);
       last = now;
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -93,7 +119,12 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
         if (window->readPixels(image).ok()) writeScreenshot(app->state(), image, err);
       }
       window->swapBuffers();
+      ++drawn;
+      app->state().frameMs = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
     }
+    if (app && quitAfter_s > 0.0)
+      err << "pivot gui: drew " << drawn << " frames in "
+          << std::chrono::duration<double>(Clock::now() - started).count() << " s\n";
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

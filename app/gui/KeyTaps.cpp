@@ -28,6 +28,12 @@ KeyTaps::~KeyTaps() {
   active = nullptr;
 }
 
+bool KeyTaps::busy() const {
+  for (const Key& k : keys_)
+    if (k.tap || k.mustStayUp || k.pressNext || k.queued > 0) return true;
+  return false;
+}
+
 void KeyTaps::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
   if (!active) return;
   if (active->backend_) active->backend_(window, key, scancode, action, mods);

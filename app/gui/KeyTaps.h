@@ -22,6 +22,8 @@ class KeyTaps {
   /// Call before glfwPollEvents each frame: lets go of the taps shown last frame, presses the
   /// keys whose press had to wait a frame, and the next replayed tap of each key.
   void beginFrame();
+  /// Taps still to be shown in coming frames: the window must not sleep yet.
+  bool busy() const;
 
  private:
   static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);

@@ -49,6 +49,13 @@ bool PlannerJob::running() const {
   return !run_->done;
 }
 
+bool PlannerJob::pending() const {
+  if (dropped_) return true;
+  if (!run_) return false;
+  std::lock_guard lock(run_->mutex);
+  return !run_->done || run_->result.has_value();
+}
+
 PlannerProgress PlannerJob::progress() const {
   if (!run_) return {};
   std::lock_guard lock(run_->mutex);

@@ -48,6 +48,8 @@ class PlannerJob {
   void join();
 
   bool running() const;
+  /// Running, or done with a result not taken yet.
+  bool pending() const;
   PlannerProgress progress() const;
   /// The result once the worker is done (once: later calls give nothing).
   std::optional<PlannerResult> take();
