@@ -2,6 +2,8 @@ add_executable(pivot
   main.cpp
   SceneLoading.cpp
   BenchResults.cpp
+  VideoEncoder.cpp
+  VideoRecording.cpp
   SceneSummary.cpp
   OptionChecks.cpp
   PlannerOptions.cpp

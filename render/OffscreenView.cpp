@@ -13,11 +13,23 @@
 
 namespace pivot::render {
 
-Status renderOffscreen(const OffscreenView& view, Image& out) {
-  const Scene& scene = *view.scene;
-  std::unique_ptr<EglContext> context;
-  if (Status s = EglContext::create(view.size, context); !s.ok()) return s;
+Status OffscreenRenderer::create(Size size, std::unique_ptr<OffscreenRenderer>& out) {
+  std::unique_ptr<OffscreenRenderer> r(new OffscreenRenderer());
+  r->size_ = size;
+  if (Status s = EglContext::create(size, r->context_); !s.ok()) return s;
+  if (Status s = SceneRenderer::create(r->renderer_); !s.ok()) return s;
+  out = std::move(r);
+  return Status::success();
+}
 
+OffscreenRenderer::~OffscreenRenderer() {
+  renderer_.reset();
+}
+
+Status OffscreenRenderer::draw(const OffscreenView& view, Image& out) {
+  if (view.size.width != size_.width || view.size.height != size_.height)
+    return Status::failed("the view's size is not the renderer's");
+  const Scene& scene = *view.scene;
   DrawList robotBody;
   std::optional<Eigen::Isometry3d> boxPose;
   bool robotContacts = false;
@@ -49,18 +61,19 @@ Status renderOffscreen(const OffscreenView& view, Image& out) {
   frame.box = boxPose;
   frame.layers = view.layers;
   frame.footprints = &view.world->footprints();
-  // The renderer's GL objects go before the context that owns them.
-  std::unique_ptr<SceneRenderer> renderer;
-  Status s = SceneRenderer::create(renderer);
-  if (s.ok()) {
-    const CameraView camera = view.perspective ? OrbitCamera::frame(scene.bounds, view.size).view()
-                                               : TopCamera::frame(scene.bounds, view.size, 0.05,
-                                                                  {0, renderer->legendWidth(frame)})
-                                                     .view();
-    s = renderer->draw(*context, camera, frame);
-  }
-  if (s.ok()) s = context->readPixels(out);
-  return s;
+  frame.caption = view.caption;
+  const CameraView camera = view.perspective ? OrbitCamera::frame(scene.bounds, view.size).view()
+                                             : TopCamera::frame(scene.bounds, view.size, 0.05,
+                                                                {0, renderer_->legendWidth(frame)})
+                                                   .view();
+  if (Status s = renderer_->draw(*context_, camera, frame); !s.ok()) return s;
+  return context_->readPixels(out);
+}
+
+Status renderOffscreen(const OffscreenView& view, Image& out) {
+  std::unique_ptr<OffscreenRenderer> renderer;
+  if (Status s = OffscreenRenderer::create(view.size, renderer); !s.ok()) return s;
+  return renderer->draw(view, out);
 }
 
 }  // namespace pivot::render

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <memory>
 #include <optional>
+#include <string>
 
 #include "collision/CollisionWorld.h"
 #include "motion/Motion.h"
@@ -34,10 +36,35 @@ struct OffscreenView {
   LayerSet layers = LayerSet::defaults();
   bool perspective = false;  ///< the orbit camera; the top camera otherwise
   Size size{1280, 720};
+  /// A line of text in the picture's top-left corner, or nothing.
+  std::string caption;
 };
 
-/// Draws the view into an EGL context of its own. Status NoDisplay when there is no EGL
-/// display; other failures say what failed.
+class EglContext;
+class SceneRenderer;
+
+/// An EGL context and a renderer kept for many pictures of one size: a video's frames. The
+/// scene's and the plan's geometry stay on the GPU between them; roadmaps stepping forward
+/// upload only their new parts.
+class OffscreenRenderer {
+ public:
+  /// Status NoDisplay when there is no EGL display; other failures say what failed.
+  static Status create(Size size, std::unique_ptr<OffscreenRenderer>& out);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  /// Draws the view (whose size must be the renderer's) and reads it back.
+  Status draw(const OffscreenView& view, Image& out);
+
+ private:
+  OffscreenRenderer() = default;
+  std::unique_ptr<EglContext> context_;
+  std::unique_ptr<SceneRenderer> renderer_;  ///< destroyed before the context that owns it
+  Size size_;
+};
+
+/// Draws one view in an EGL context of its own (OffscreenRenderer for one picture).
 Status renderOffscreen(const OffscreenView& view, Image& out);
 
 }  // namespace pivot::render

@@ -4,6 +4,7 @@
 #include "Command.h"
 #include "SceneLoading.h"
 #include "SceneSummary.h"
+#include "VideoRecording.h"
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
 #include "optimize/PlanningRun.h"
@@ -23,6 +24,7 @@ namespace {
 struct DemoArgs {
   std::string scene = "scenes/two_passages.json";
   std::string out = "demo-output";
+  bool video = false;
 };
 
 // One picture of the contact sheet: the motion's frame at time t, seen from behind the robot.
@@ -148,6 +150,29 @@ int runDemo(const DemoArgs& args) {
     }
   }
   std::cout << "contact sheet: " << (out / "contact_sheet.png").string() << "\n";
+  if (!args.video) return kOk;
+
+  // The whole playback, seen from above, 10x real time.
+  render::OffscreenView view;
+  view.scene = &scene;
+  view.world = &loaded->world;
+  view.plan = &plan;
+  view.motion = &motion.motion;
+  view.model = &model;
+  view.size = {960, 540};
+  try {
+    const VideoOptions options;
+    const VideoResult r = recordVideo(view, nullptr, options, out / "playback.mp4");
+    if (!r.status.ok()) {
+      std::cerr << "pivot demo: no video: " << r.status.message << "\n";
+      return r.status.code == render::Status::Code::NoDisplay ? kNoDisplay : kBadInput;
+    }
+    std::cout << "video: " << (out / "playback.mp4").string() << " (" << r.frames
+              << " frames, " << options.speed << "x real time)\n";
+  } catch (const InputError& e) {
+    std::cerr << "pivot demo: " << e.what() << "\n";
+    return kBadInput;
+  }
   return kOk;
 }
 
@@ -164,6 +189,9 @@ void addDemoCommand(CLI::App& app, CommandRun& run) {
                   "folder for plan.json, trace.json, motion.json and "
                   "contact_sheet.png")
       ->capture_default_str();
+  sub->add_flag("--video", args->video,
+                "also write playback.mp4: the whole motion seen from above at 10x real time "
+                "(through Debian's ffmpeg)");
   sub->callback([&run, args] { run = [args] { return runDemo(*args); }; });
 }
 

@@ -6,7 +6,9 @@
 #include <regex>
 
 #include "Command.h"
+#include "OptionChecks.h"
 #include "SceneLoading.h"
+#include "VideoRecording.h"
 #include "motion/MotionCheck.h"
 #include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
@@ -35,6 +37,10 @@ struct RenderArgs {
   std::string size = "1280x720";
   std::string layers = "default";
   std::string out;
+  std::string video;
+  int fps = 30;
+  double speed = 10.0;
+  double growth_s = 20.0;
 };
 
 // Bigger pictures are a typo, not a wish; the renderer's own limit is checked later.
@@ -81,6 +87,31 @@ std::optional<std::size_t> replayCount(const RenderArgs& args, const TraceFile& 
   return n;
 }
 
+int noDisplay(const render::Status& s) {
+  std::cerr << "pivot render: cannot render headless: " << s.message
+            << "; install the Debian packages libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0\n";
+  return kNoDisplay;
+}
+
+int writeVideo(const RenderArgs& args, const render::OffscreenView& view, const TraceFile* trace) {
+  try {
+    const VideoResult r =
+        recordVideo(view, trace, {args.fps, args.speed, args.growth_s, {}}, args.video);
+    if (r.status.code == render::Status::Code::NoDisplay) return noDisplay(r.status);
+    if (!r.status.ok()) {
+      std::cerr << "pivot render: " << r.status.message << "\n";
+      return kBadInput;
+    }
+    std::cout << "wrote " << args.video << " (" << view.size.width << "x" << view.size.height
+              << ", " << r.frames << " frames at " << args.fps << " fps, "
+              << static_cast<double>(r.frames) / args.fps << " s)\n";
+    return kOk;
+  } catch (const InputError& e) {
+    std::cerr << "pivot render: " << e.what() << "\n";
+    return kBadInput;
+  }
+}
+
 int runRender(const RenderArgs& args) {
   const auto size = parseSize(args.size);
   if (!size) {
@@ -111,6 +142,21 @@ int runRender(const RenderArgs& args) {
     std::cerr << "pivot render: --time needs --plan or --motion\n";
     return kBadInput;
   }
+  if (args.out.empty() == args.video.empty()) {
+    std::cerr << "pivot render: give --out FILE.png for a picture or --video FILE.mp4 for a "
+                 "video\n";
+    return kBadInput;
+  }
+  if (!args.video.empty() && (args.time || args.step || !args.phase.empty())) {
+    std::cerr << "pivot render: --video runs through the whole playback or trace: it takes no "
+                 "--time, --step or --phase\n";
+    return kBadInput;
+  }
+  if (!args.video.empty() && args.plan.empty() && args.motion.empty() && args.trace.empty()) {
+    std::cerr << "pivot render: --video needs --plan or --motion (a playback) or --trace (the "
+                 "roadmaps growing)\n";
+    return kBadInput;
+  }
   auto loaded = loadCheckedScene(args.scene, std::cerr, true);
   if (!loaded) return kBadInput;
   const Scene& scene = loaded->scene;
@@ -119,7 +165,7 @@ int runRender(const RenderArgs& args) {
   std::optional<TraceFile> trace;
   std::optional<Motion> motion;
   try {
-    checkWritable(args.out);
+    checkWritable(args.video.empty() ? args.out : args.video);
     if (!args.plan.empty()) plan = loadPlan(args.plan);
     if (!args.trace.empty()) trace = loadTrace(args.trace);
     if (!args.motion.empty()) motion = loadMotion(args.motion);
@@ -186,7 +232,7 @@ int runRender(const RenderArgs& args) {
       std::cerr << "pivot render: " << e.what() << "\n";
       return kBadInput;
     }
-  } else if (args.time && layers.has(render::Layer::Robot)) {
+  } else if (plan && (args.time || !args.video.empty()) && layers.has(render::Layer::Robot)) {
     const auto urdf = resolveScenePath(scene, scene.robot.model);
     try {
       if (!urdf)
@@ -209,14 +255,10 @@ int runRender(const RenderArgs& args) {
   view.layers = layers;
   view.perspective = args.camera == "perspective";
   view.size = *size;
+  if (!args.video.empty()) return writeVideo(args, view, trace ? &*trace : nullptr);
   render::Image image;
   render::Status s = render::renderOffscreen(view, image);
-  if (s.code == render::Status::Code::NoDisplay) {
-    std::cerr << "pivot render: cannot render headless: " << s.message
-              << "; install the Debian packages libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0"
-              << "\n";
-    return kNoDisplay;
-  }
+  if (s.code == render::Status::Code::NoDisplay) return noDisplay(s);
   if (!s.ok()) {
     std::cerr << "pivot render: " << s.message << "\n";
     return kBadInput;
@@ -262,7 +304,19 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
          "walk, diffusion, plan, robot, legend, contacts, footprints (the obstacles' outlines "
          "that planning sees), all, none, grasp:<index>; default: all but walk and footprints")
       ->capture_default_str();
-  sub->add_option("--out", args->out, "PNG file to write")->required();
+  sub->add_option("--out", args->out, "PNG file to write");
+  sub->add_option("--video", args->video,
+                  "write a video instead (H.264 MP4 through Debian's ffmpeg): the playback of "
+                  "--motion or --plan, or with only --trace the roadmaps growing event by event");
+  sub->add_option("--fps", args->fps, "video frames per second")
+      ->capture_default_str()
+      ->check(integerIn(1, 120));
+  sub->add_option("--speed", args->speed, "video: playback time per second of video")
+      ->capture_default_str()
+      ->check(positiveUpTo(1000.0));
+  sub->add_option("--growth", args->growth_s, "video of a trace: its length, seconds")
+      ->capture_default_str()
+      ->check(positiveUpTo(3600.0));
   sub->callback([&run, args] { run = [args] { return runRender(*args); }; });
 }
 

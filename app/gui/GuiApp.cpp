@@ -13,6 +13,7 @@
 #include "GuiKeys.h"
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
+#include "VideoRecording.h"
 #include "collision/Assembly.h"
 #include "render/Palette.h"
 #include "render/RoadmapGeometry.h"
@@ -70,11 +71,16 @@ GuiApp::~GuiApp() {
   state_.job.cancel();
   state_.job.join();
   if (state_.motionJob.valid()) state_.motionJob.wait();
+  if (state_.video) {
+    *state_.video->stop = true;
+    state_.video->result.wait();
+  }
   renderer_.reset();
 }
 
 bool GuiApp::animating() const {
-  return state_.playing || state_.job.pending() || state_.motionJob.valid();
+  return state_.playing || state_.job.pending() || state_.motionJob.valid() ||
+         state_.video.has_value();
 }
 
 bool GuiApp::open(const std::filesystem::path& file) {
@@ -271,6 +277,57 @@ void GuiApp::startMotion() {
                                     return r;
                                   }
                                 });
+}
+
+void GuiApp::startVideo() {
+  if (!state_.plan || state_.video) return;
+  GuiState::VideoJob job;
+  std::error_code ec;
+  std::filesystem::create_directories(state_.screenshotFolder, ec);
+  const std::filesystem::path file =
+      state_.screenshotFolder / ("pivot-video-" + std::to_string(++state_.videos) + ".mp4");
+  std::optional<Motion> motion;
+  if (const Motion* m = currentMotion()) motion = *m;
+  // The worker gets copies and its own collision world and EGL context.
+  job.result = std::async(std::launch::async,
+                          [scene = state_.scene, plan = *state_.plan, motion = std::move(motion),
+                           model = robot_, layers = state_.layers, file, done = job.done,
+                           total = job.total, stop = job.stop]() -> std::string {
+                            try {
+                              const CollisionWorld world(scene);
+                              render::OffscreenView view;
+                              view.scene = &scene;
+                              view.world = &world;
+                              view.plan = &plan;
+                              view.motion = motion ? &*motion : nullptr;
+                              view.model = model ? &*model : nullptr;
+                              view.layers = layers;
+                              view.size = {1280, 720};
+                              VideoOptions options;
+                              options.progress = [&](int d, int t) {
+                                *done = d;
+                                *total = t;
+                                return !*stop;
+                              };
+                              const VideoResult r = recordVideo(view, nullptr, options, file);
+                              if (!r.status.ok()) return "no video: " + r.status.message;
+                              return "wrote " + file.string() + " (" + std::to_string(r.frames) +
+                                     " frames, " + std::to_string(static_cast<int>(options.speed)) +
+                                     "x real time)";
+                            } catch (const std::exception& e) {
+                              return std::string("no video: ") + e.what();
+                            }
+                          });
+  state_.video = std::move(job);
+  state_.videoMessage.clear();
+}
+
+void GuiApp::takeVideoResult() {
+  if (!state_.video ||
+      state_.video->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+    return;
+  state_.videoMessage = state_.video->result.get() + " (" + clockTime() + ")";
+  state_.video.reset();
 }
 
 void GuiApp::takeMotionResult() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <future>
@@ -91,6 +92,17 @@ struct GuiState {
   std::future<MotionResult> motionJob;
   std::string motionMessage;
 
+  // A video of the playback, recorded on a worker thread into the screenshot folder.
+  struct VideoJob {
+    std::future<std::string> result;  ///< what happened, in words
+    std::shared_ptr<std::atomic<int>> done = std::make_shared<std::atomic<int>>(0);
+    std::shared_ptr<std::atomic<int>> total = std::make_shared<std::atomic<int>>(0);
+    std::shared_ptr<std::atomic<bool>> stop = std::make_shared<std::atomic<bool>>(false);
+  };
+  std::optional<VideoJob> video;
+  std::string videoMessage;
+  int videos = 0;
+
   // Playback.
   double time = 0.0;
   /// The CoM and ZMP strip chart as last drawn (a script can expect it).
@@ -168,6 +180,8 @@ class GuiApp {
   void startPlanning();
   void startMotion();
   void takeMotionResult();
+  void startVideo();
+  void takeVideoResult();
   /// The motion of the current plan, if it has been made.
   const Motion* currentMotion() const;
   double playbackDuration() const;

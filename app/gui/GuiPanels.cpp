@@ -92,6 +92,7 @@ void GuiApp::buildUi(double dt) {
   state_.widgets.clear();
   takePlannerResult();
   takeMotionResult();
+  takeVideoResult();
   if (state_.playing && state_.plan) {
     const double duration = playbackDuration();
     state_.time += dt * state_.speed;
@@ -760,6 +761,18 @@ void GuiApp::playbackBar() {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(200);
   sliderDouble("speed", state_.speed, 0.25, 16.0, "%.2fx");
+  // A video of the whole playback (the motion's if made), seen from above, 10x real time.
+  if (!state_.video) {
+    if (button("Record video")) startVideo();
+  } else {
+    if (button("Stop video")) *state_.video->stop = true;
+    ImGui::SameLine();
+    ImGui::Text("video frame %d of %d", state_.video->done->load(), state_.video->total->load());
+  }
+  if (!state_.videoMessage.empty()) {
+    ImGui::SameLine();
+    ImGui::TextUnformatted(state_.videoMessage.c_str());
+  }
 }
 
 void GuiApp::modals() {

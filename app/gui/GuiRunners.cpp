@@ -103,8 +103,8 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
       const auto now = Clock::now();
       const double elapsed = std::chrono::duration<double>(now - last).count();
       app->state().fps = slept ? 0.0 : 1.0 / std::max(1e-6, elapsed);
-      // A frame after a sleep is not a long frame: playback must not jump.
-      const double dt = std::min(0.1, elapsed);
+      // The first frame after a sleep is not a long frame: nothing moved while asleep.
+      const double dt = slept ? std::min(0.1, elapsed) : elapsed;
       last = now;
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -281,20 +281,28 @@ int HeadlessRun::run() {
           if (!frame(rest)) return 1;
         break;
       case ScriptAction::Kind::WaitPlanner:
-      case ScriptAction::Kind::WaitMotion: {
+      case ScriptAction::Kind::WaitMotion:
+      case ScriptAction::Kind::WaitVideo: {
         const auto start = std::chrono::steady_clock::now();
         auto busy = [&] {
           const GuiState& st = app_.state();
-          return a.kind == ScriptAction::Kind::WaitPlanner
-                     ? st.job.running() || st.planMessage == "planning..."
-                     : st.motionJob.valid();
+          switch (a.kind) {
+            case ScriptAction::Kind::WaitPlanner:
+              return st.job.running() || st.planMessage == "planning...";
+            case ScriptAction::Kind::WaitMotion:
+              return st.motionJob.valid();
+            default:
+              return st.video.has_value();
+          }
         };
+        const char* what = a.kind == ScriptAction::Kind::WaitPlanner  ? "the planner"
+                           : a.kind == ScriptAction::Kind::WaitMotion ? "the motion"
+                                                                      : "the video";
         while (busy()) {
           if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
               a.value)
-            return fail(a, std::string(a.kind == ScriptAction::Kind::WaitPlanner ? "the planner"
-                                                                                 : "the motion") +
-                               " is still running after " + std::to_string(a.value) + " s");
+            return fail(
+                a, std::string(what) + " is still running after " + std::to_string(a.value) + " s");
           std::this_thread::sleep_for(std::chrono::milliseconds(5));
           if (!frame(rest)) return 1;
         }
@@ -394,6 +402,10 @@ int HeadlessRun::expect(const ScriptAction& a) {
                             : ev->type == TraceEvent::Type::Phase    ? "phase"
                                                                      : "edge";
     if (got != e->string()) return fail(a, "the current event is " + got);
+  }
+  if (auto v = r.find("video_message")) {
+    if (s.videoMessage.find(v->string()) == std::string::npos)
+      return fail(a, "the video line says \"" + s.videoMessage + "\"");
   }
   if (auto b = r.find("balance_chart")) {
     // The strip chart drawn around the playback time, with the CoM at the present at 0.

@@ -23,6 +23,7 @@ struct ScriptAction {
     Wait,
     WaitPlanner,
     WaitMotion,
+    WaitVideo,
     Snapshot,
     Save,
     Expect

@@ -197,6 +197,18 @@ contains "motion warns of link contacts" "$err" "warning: links touch obstacles 
 expect 0 "motion again" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c1.json" --no-timings
 expect 0 "motion once more" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c2.json" --no-timings
 cmp -s "$tmp/c1.json" "$tmp/c2.json" || fail "same plan, different motion files"
+# pivot render --video: the playback of a motion through ffmpeg, whole and in place; without
+# ffmpeg a clear refusal and no file.
+expect 0 "video of a motion" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --motion "$tmp/c1.json" --video "$tmp/c1.mp4" --size 160x96 --speed 40 --fps 10
+contains "video summary" "$out" "frames at 10 fps"
+frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/c1.mp4")
+[ "$frames" -ge 28 ] && [ "$frames" -le 30 ] || fail "video of a 111.6 s motion at 40x, 10 fps: $frames frames, expected 29"
+expect 2 "video needs ffmpeg" -- env PATH=/nonexistent "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --video "$tmp/none.mp4" --size 160x96
+contains "video without ffmpeg message" "$err" "ffmpeg is not installed; install Debian's package ffmpeg"
+[ ! -e "$tmp/none.mp4" ] || fail "a video without ffmpeg left a file"
+expect 2 "video with a time" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --video "$tmp/x.mp4" --time 3
+expect 2 "picture and video" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --video "$tmp/x.mp4" --out "$tmp/x.png"
+
 # pivot export: a motion into CSV tables beside a robot found through the motion's own path;
 # refusals name the file and what is wrong.
 expect 0 "export a motion" -- "$pivot" export "$tmp/c1.json" --out "$tmp/tables"

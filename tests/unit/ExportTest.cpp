@@ -76,7 +76,7 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
   return static_cast<std::size_t>(it - header.begin());
 }
 
-TEST(Export, FootstepsAreTheStepsTheGeneratorMade) {
+TEST(ExportMotion, FootstepsAreTheStepsTheGeneratorMade) {
   const Motion& m = corridor().motion;
   const MotionContacts c = motionContacts(hrp2(), m);
   ASSERT_EQ(static_cast<int>(c.footsteps.size()), m.summary.steps);
@@ -99,7 +99,7 @@ TEST(Export, FootstepsAreTheStepsTheGeneratorMade) {
   }
 }
 
-TEST(Export, SupportPolygonsHoldTheZmpWithTheMotionsMargin) {
+TEST(ExportMotion, SupportPolygonsHoldTheZmpWithTheMotionsMargin) {
   const Motion& m = corridor().motion;
   const MotionContacts c = motionContacts(hrp2(), m);
   ASSERT_EQ(c.polygons.size(), m.frames.size());
@@ -125,7 +125,7 @@ TEST(Export, SupportPolygonsHoldTheZmpWithTheMotionsMargin) {
   EXPECT_GT(least, 0.0);
 }
 
-TEST(Export, FramesCsvHoldsEveryJointByNameAndTheMotionsValues) {
+TEST(ExportMotion, FramesCsvHoldsEveryJointByNameAndTheMotionsValues) {
   const Motion& m = corridor().motion;
   const auto rows = parseCsv(motionFramesCsv(m, motionContacts(hrp2(), m)));
   ASSERT_EQ(rows.size(), m.frames.size() + 1);
@@ -152,7 +152,7 @@ TEST(Export, FramesCsvHoldsEveryJointByNameAndTheMotionsValues) {
 }
 
 TEST(Export, PlanCsvHasOneRowPerSampleAndEmptyCellsWhereASegmentHasNone) {
-  const Plan& plan = corridor().plan;
+  const Plan plan = loadPlan(test::testData("corridor_plan.json"));
   const auto rows = parseCsv(planCsv(plan));
   std::size_t samples = 0;
   for (const PlanSegment& s : plan.segments) samples += s.samples.size();
@@ -213,10 +213,20 @@ TEST(Export, GraphMlHoldsEveryNodeAndEdgeTheEventsAddedUpToTheCount) {
 }
 
 TEST(Export, ModelOfOtherJointsIsRefusedByName) {
-  Motion m = corridor().motion;
+  // One frame standing at zero: enough for the checks of the model against the motion.
+  Motion standing;
+  standing.joint_names = hrp2().jointNames();
+  MotionFrame f;
+  f.q = Eigen::VectorXd::Zero(hrp2().dof());
+  standing.frames.push_back(f);
+  EXPECT_NO_THROW(motionContacts(hrp2(), standing));
+  Motion m = standing;
   m.joint_names[3] = "ELBOW";
   EXPECT_THROW(motionContacts(hrp2(), m), InputError);
-  m = corridor().motion;
+  m = standing;
+  m.frames[0].q.resize(3);
+  EXPECT_THROW(motionContacts(hrp2(), m), InputError);
+  m = standing;
   m.links.left_sole = "no_such_link";
   try {
     motionContacts(hrp2(), m);
