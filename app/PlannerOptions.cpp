@@ -10,14 +10,6 @@ namespace pivot::app {
 
 namespace {
 
-// "a, b, c" of a registry's names.
-template <typename Entries>
-std::string joinedNames(const Entries& entries) {
-  std::string names;
-  for (const auto& e : entries) names += (names.empty() ? "" : ", ") + std::string(e.name);
-  return names;
-}
-
 void printPlanners(std::ostream& out) {
   out << "methods (--planner NAME):\n";
   for (const MethodInfo& m : plannerMethods())
@@ -37,8 +29,7 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
                  "seconds (default: the scene's planner.time_limit_s)")
       ->check(positiveUpTo(86400.0));
   app.add_option("--planner", method,
-                 "planning method: " + joinedNames(plannerMethods()) +
-                     "; 'list' describes them and the additions")
+                 "planning method: " + methodNames() + "; 'list' describes them and the additions")
       ->each([](const std::string& name) {
         if (name != "list") return;
         printPlanners(std::cout);
@@ -48,19 +39,18 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
           [](std::string& name) -> std::string {
             if (name == "list" || findMethod(name)) return "";
             return "unknown planner '" + name.substr(0, 40) + "'; the planners are " +
-                   joinedNames(plannerMethods()) + " (--planner list describes them)";
+                   methodNames() + " (--planner list describes them)";
           },
           "METHOD"))
       ->capture_default_str();
   app.add_option("--without", without,
-                 "turn off additions of the full method, comma separated: " +
-                     joinedNames(plannerAdditions()))
+                 "turn off additions of the full method, comma separated: " + additionNames())
       ->delimiter(',')
       ->check(CLI::Validator(
           [](std::string& name) -> std::string {
             if (findAddition(name)) return "";
             return "unknown addition '" + name.substr(0, 40) + "'; the additions are " +
-                   joinedNames(plannerAdditions());
+                   additionNames();
           },
           "ADDITION"));
   app.add_flag("--no-optimize", no_optimize, "skip path optimization");

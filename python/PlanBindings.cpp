@@ -17,14 +17,6 @@ namespace pivot::python {
 
 namespace {
 
-// "a, b, c" of a registry's names.
-template <typename Entries>
-std::string joinedNames(const Entries& entries) {
-  std::string names;
-  for (const auto& e : entries) names += (names.empty() ? "" : ", ") + std::string(e.name);
-  return names;
-}
-
 RegraspSettings settingsFor(const Scene& scene, std::optional<std::uint64_t> seed,
                             const std::string& method, std::optional<double> timeLimit,
                             const std::vector<std::string>& without, bool optimize,
@@ -32,14 +24,13 @@ RegraspSettings settingsFor(const Scene& scene, std::optional<std::uint64_t> see
   RegraspSettings s;
   const auto found = findMethod(method);
   if (!found)
-    throw InputError("method: unknown planner '" + method + "'; the planners are " +
-                     joinedNames(plannerMethods()));
+    throw InputError("method: unknown planner '" + method + "'; the planners are " + methodNames());
   s.method = *found;
   for (const std::string& name : without) {
     const auto a = findAddition(name);
     if (!a)
       throw InputError("without: unknown addition '" + name + "'; the additions are " +
-                       joinedNames(plannerAdditions()));
+                       additionNames());
     s.without.set(static_cast<std::size_t>(*a));
   }
   s.seed = seed.value_or(scene.planner.seed);

@@ -81,6 +81,28 @@ std::optional<PlannerMethod> findMethod(std::string_view name) {
   return m ? std::optional(m->method) : std::nullopt;
 }
 
+namespace {
+
+template <typename Entries>
+std::string joinedNames(const Entries& entries) {
+  std::string names;
+  for (const auto& e : entries) {
+    if (!names.empty()) names += ", ";
+    names += e.name;
+  }
+  return names;
+}
+
+}  // namespace
+
+std::string methodNames() {
+  return joinedNames(plannerMethods());
+}
+
+std::string additionNames() {
+  return joinedNames(plannerAdditions());
+}
+
 std::span<const AdditionInfo> plannerAdditions() {
   return kAdditions;
 }

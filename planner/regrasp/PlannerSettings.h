@@ -27,6 +27,8 @@ struct MethodInfo {
 std::span<const MethodInfo> plannerMethods();
 const char* methodName(PlannerMethod method);
 std::optional<PlannerMethod> findMethod(std::string_view name);
+/// "full, paper, ...": the methods' names, for messages.
+std::string methodNames();
 
 /// What the full method adds to the paper's (docs/planner.md, "Additions to the paper"). Each
 /// can be turned off alone; `paper` turns them all off.
@@ -55,6 +57,8 @@ struct AdditionInfo {
 std::span<const AdditionInfo> plannerAdditions();
 const char* additionName(Addition addition);
 std::optional<Addition> findAddition(std::string_view name);
+/// "gap-crossings, passage-crossings, ...": the additions' names, for messages.
+std::string additionNames();
 
 /// Settings of one planning run; the scene's `planner` section supplies seed, time limit and
 /// turning radius. Defaults are documented in docs/planner.md.
