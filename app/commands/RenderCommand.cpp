@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -9,7 +8,6 @@
 #include "OptionChecks.h"
 #include "SceneLoading.h"
 #include "VideoRecording.h"
-#include "motion/MotionCheck.h"
 #include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanPlayback.h"
