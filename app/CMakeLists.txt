@@ -21,6 +21,7 @@ add_executable(pivot
   gui/KeyTaps.cpp
   gui/PlannerJob.cpp
   gui/SceneHistory.cpp
+  gui/Shortcuts.cpp
   gui/WindowEvents.cpp
   commands/MotionCommand.cpp
   commands/PlanCommand.cpp

@@ -6,6 +6,7 @@
 #include "OptionChecks.h"
 #include "SceneLoading.h"
 #include "gui/GuiRunners.h"
+#include "gui/Shortcuts.h"
 
 namespace pivot::app {
 
@@ -19,9 +20,15 @@ struct GuiArgs {
   std::string size = "1280x800";
   int frames = 0;
   double quitAfter = 0.0;
+  bool shortcuts = false;
 };
 
 int runGui(const GuiArgs& args) {
+  if (args.shortcuts) {
+    for (const Shortcut& s : guiShortcuts())
+      std::cout << s.input << " | " << s.where << " | " << s.what << "\n";
+    return kOk;
+  }
   static const std::regex pattern("([0-9]{2,5})x([0-9]{2,5})");
   std::smatch m;
   if (!std::regex_match(args.size, m, pattern)) {
@@ -73,6 +80,8 @@ void addGuiCommand(CLI::App& app, CommandRun& run) {
                   "quit after this many seconds and say how many frames were drawn (the window "
                   "draws only on input or while something moves); for tests")
       ->check(positiveUpTo(86400.0));
+  sub->add_flag("--shortcuts", args->shortcuts,
+                "print every key and mouse action (as the F1 overlay lists them) and exit");
   sub->callback([&run, args] { run = [args] { return runGui(*args); }; });
 }
 

@@ -124,6 +124,7 @@ struct GuiState {
   bool quit = false;
   std::optional<std::filesystem::path> openRequested;  ///< waiting for "discard changes?"
   bool screenshotRequested = false;
+  bool showHelp = false;  ///< the F1 list of shortcuts
   /// The window's latest frame: how long it took to build and draw, ms, and the frame rate
   /// while frames follow each other (0 when the window slept before it).
   double frameMs = 0.0;
@@ -180,6 +181,7 @@ class GuiApp {
   void startPlanning();
   void startMotion();
   void takeMotionResult();
+  void helpOverlay();
   void startVideo();
   void takeVideoResult();
   /// The motion of the current plan, if it has been made.

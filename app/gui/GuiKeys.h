@@ -8,7 +8,7 @@ inline constexpr int kSpace = 32, kA = 65, kC = 67, kD = 68, kE = 69, kF = 70, k
                      kS = 83, kV = 86, kX = 88, kY = 89, kZ = 90;
 inline constexpr int kEscape = 256, kEnter = 257, kTab = 258, kBackspace = 259, kInsert = 260,
                      kDelete = 261, kRight = 262, kLeft = 263, kDown = 264, kUp = 265,
-                     kPageUp = 266, kPageDown = 267, kHome = 268, kEnd = 269;
+                     kPageUp = 266, kPageDown = 267, kHome = 268, kEnd = 269, kF1 = 290;
 inline constexpr int kLeftShift = 340, kLeftControl = 341, kLeftAlt = 342, kLeftSuper = 343,
                      kRightShift = 344, kRightControl = 345, kRightAlt = 346, kRightSuper = 347;
 

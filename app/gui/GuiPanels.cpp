@@ -11,6 +11,7 @@
 #include "GuiApp.h"
 #include "GuiKeys.h"
 #include "PlannerOptions.h"
+#include "Shortcuts.h"
 #include "collision/Assembly.h"
 #include "render/Palette.h"
 #include "scene/SceneJson.h"
@@ -104,6 +105,7 @@ void GuiApp::buildUi(double dt) {
   menuBar();
   leftPanel();
   bottomBar();
+  helpOverlay();
   modals();
   shortcuts();
   viewportInput();
@@ -114,6 +116,7 @@ void GuiApp::shortcuts() {
   if (io.WantTextInput) return;
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (pressed(keys::kF1)) state_.showHelp = !state_.showHelp;
   if (ctrl && pressed(keys::kZ)) shift ? redo() : undo();
   if (ctrl && pressed(keys::kY)) redo();
   if (ctrl && pressed(keys::kS)) {
@@ -692,7 +695,8 @@ void GuiApp::bottomBar() {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped(
         "Drag objects to move them, the round handle to turn them (or Q/E while dragging), "
-        "corners to resize; right drag pans, the wheel zooms; Ctrl+Z undo, Ctrl+S save.");
+        "corners to resize; right drag pans, the wheel zooms; Ctrl+Z undo, Ctrl+S save; F1 "
+        "lists every shortcut.");
     ImGui::PopStyleColor();
   }
   if (button("Screenshot")) state_.screenshotRequested = true;
@@ -773,6 +777,33 @@ void GuiApp::playbackBar() {
     ImGui::SameLine();
     ImGui::TextUnformatted(state_.videoMessage.c_str());
   }
+}
+
+void GuiApp::helpOverlay() {
+  if (!state_.showHelp) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos({io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f}, ImGuiCond_Always,
+                          {0.5f, 0.5f});
+  if (ImGui::Begin("Shortcuts (F1)", &state_.showHelp,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    if (ImGui::BeginTable("shortcuts", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
+      ImGui::TableSetupColumn("key or mouse");
+      ImGui::TableSetupColumn("where");
+      ImGui::TableSetupColumn("does");
+      ImGui::TableHeadersRow();
+      for (const Shortcut& s : guiShortcuts()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.input);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.where);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.what);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
 }
 
 void GuiApp::modals() {

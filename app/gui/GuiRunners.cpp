@@ -403,6 +403,9 @@ int HeadlessRun::expect(const ScriptAction& a) {
                                                                      : "edge";
     if (got != e->string()) return fail(a, "the current event is " + got);
   }
+  if (auto h = r.find("help"))
+    if (h->boolean() != s.showHelp)
+      return fail(a, std::string("the shortcut list is ") + (s.showHelp ? "shown" : "hidden"));
   if (auto v = r.find("video_message")) {
     if (s.videoMessage.find(v->string()) == std::string::npos)
       return fail(a, "the video line says \"" + s.videoMessage + "\"");

@@ -39,7 +39,8 @@ std::optional<KeyChord> parseKeyChord(const std::string& text) {
       {"space", keys::kSpace},   {"left", keys::kLeft},   {"right", keys::kRight},
       {"up", keys::kUp},         {"down", keys::kDown},   {"delete", keys::kDelete},
       {"escape", keys::kEscape}, {"enter", keys::kEnter}, {"tab", keys::kTab},
-      {"home", keys::kHome},     {"end", keys::kEnd},     {"backspace", keys::kBackspace}};
+      {"home", keys::kHome},     {"end", keys::kEnd},     {"backspace", keys::kBackspace},
+      {"f1", keys::kF1}};
   for (const auto& [name, key] : named)
     if (last == name) c.key = key;
   if (c.key == 0 && last.size() == 1 && last[0] >= 'a' && last[0] <= 'z')

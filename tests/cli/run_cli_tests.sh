@@ -209,6 +209,14 @@ contains "video without ffmpeg message" "$err" "ffmpeg is not installed; install
 expect 2 "video with a time" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --video "$tmp/x.mp4" --time 3
 expect 2 "picture and video" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --video "$tmp/x.mp4" --out "$tmp/x.png"
 
+# Every GUI shortcut the F1 overlay lists is in docs/gui.md's table, word for word.
+expect 0 "gui shortcuts" -- "$pivot" gui --shortcuts
+contains "shortcuts list F1" "$out" "F1 | anywhere"
+while IFS= read -r line; do
+  row=$(printf '%s\n' "$line" | awk -F' \\| ' '{printf "| `%s` | %s | %s |", $1, $2, $3}')
+  grep -qF -- "$row" docs/gui.md || fail "docs/gui.md lacks the shortcut row: $row"
+done <<<"$out"
+
 # pivot export: a motion into CSV tables beside a robot found through the motion's own path;
 # refusals name the file and what is wrong.
 expect 0 "export a motion" -- "$pivot" export "$tmp/c1.json" --out "$tmp/tables"
