@@ -52,6 +52,7 @@ void KeyTaps::key(int key, int action) {
     } else {
       k.pressedThisFrame = true;
     }
+    anyPressThisFrame_ = true;
   } else if (action == GLFW_RELEASE) {
     if (k.pressNext) {
       k.pressNext = false;
@@ -60,6 +61,11 @@ void KeyTaps::key(int key, int action) {
     } else if (k.pressedThisFrame) {
       io.KeysDown[key] = true;  // shown down for this frame, let go at the next
       k.tap = true;
+    } else if (anyPressThisFrame_) {
+      // Held since an earlier frame and let go just after another key went down: a chord
+      // (Ctrl pressed a frame before S), so it is still down for this frame.
+      io.KeysDown[key] = true;
+      k.tap = true;
     }
   }
   refreshModifiers(io);
@@ -67,6 +73,7 @@ void KeyTaps::key(int key, int action) {
 
 void KeyTaps::beginFrame() {
   ImGuiIO& io = ImGui::GetIO();
+  anyPressThisFrame_ = false;
   for (int key = 0; key < kKeys; ++key) {
     Key& k = keys_[static_cast<std::size_t>(key)];
     const bool wasTap = k.tap;
@@ -79,10 +86,12 @@ void KeyTaps::beginFrame() {
       k.pressNext = false;
       k.pressedThisFrame = true;
       io.KeysDown[key] = true;
+      anyPressThisFrame_ = true;
     } else if (k.queued > 0 && !io.KeysDown[key]) {
       --k.queued;
       io.KeysDown[key] = true;
       k.tap = true;
+      anyPressThisFrame_ = true;
     }
   }
   refreshModifiers(io);

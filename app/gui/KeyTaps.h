@@ -10,7 +10,10 @@ namespace pivot::app {
 /// pressed and released between two frames never shows as down and its shortcut is lost. This
 /// chains after the GLFW back end's key callback: a key released in the frame it was pressed
 /// stays down for that frame and goes up at the start of the next; further taps of it in the
-/// same frame are replayed one per two frames (down, then up), so each one counts.
+/// same frame are replayed one per two frames (down, then up), so each one counts. A key held
+/// from an earlier frame and released after another went down in this frame (a fast chord
+/// split across two frames, as when an event wakes the sleeping window) stays down for this
+/// frame too.
 class KeyTaps {
  public:
   /// Installs the callback on `window`; call after ImGui_ImplGlfw_InitForOpenGL. One at a time.
@@ -41,6 +44,7 @@ class KeyTaps {
   GLFWwindow* window_;
   GLFWkeyfun backend_ = nullptr;
   std::array<Key, kKeys> keys_{};
+  bool anyPressThisFrame_ = false;
 };
 
 }  // namespace pivot::app
