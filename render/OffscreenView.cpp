@@ -22,14 +22,16 @@ Status OffscreenRenderer::create(Size size, std::unique_ptr<OffscreenRenderer>& 
   return Status::success();
 }
 
-OffscreenRenderer::~OffscreenRenderer() {
-  renderer_.reset();
-}
+OffscreenRenderer::~OffscreenRenderer() = default;
 
 Status OffscreenRenderer::draw(const OffscreenView& view, Image& out) {
   if (view.size.width != size_.width || view.size.height != size_.height)
     return Status::failed("the view's size is not the renderer's");
   const Scene& scene = *view.scene;
+  if (view.model && view.model != robotModel_) {
+    robot_ = std::make_unique<RobotGeometry>(*view.model);
+    robotModel_ = view.model;
+  }
   DrawList robotBody;
   std::optional<Eigen::Isometry3d> boxPose;
   bool robotContacts = false;
@@ -40,14 +42,13 @@ Status OffscreenRenderer::draw(const OffscreenView& view, Image& out) {
       std::vector<bool> contacts;
       if (view.layers.has(Layer::Contacts))
         contacts = linksInContact(scene, *view.world, *view.model, *view.motion, frame);
-      RobotGeometry(*view.model).build(*view.motion, frame, robotBody, &contacts);
+      robot_->build(*view.motion, frame, robotBody, &contacts);
       robotContacts = std::find(contacts.begin(), contacts.end(), true) != contacts.end();
     }
   } else if (view.time && view.plan && view.model && view.layers.has(Layer::Robot)) {
-    const RobotGeometry body(*view.model);
     const Eigen::VectorXd q = standingConfiguration(*view.model);
     const PlanState state = PlanPlayback(*view.plan).at(*view.time);
-    body.build(standingBase(*view.model, q, state.robot), q, robotBody);
+    robot_->build(standingBase(*view.model, q, state.robot), q, robotBody);
   }
 
   Frame frame;

@@ -41,6 +41,7 @@ struct OffscreenView {
 };
 
 class EglContext;
+class RobotGeometry;
 class SceneRenderer;
 
 /// An EGL context and a renderer kept for many pictures of one size: a video's frames. The
@@ -62,6 +63,9 @@ class OffscreenRenderer {
   std::unique_ptr<EglContext> context_;
   std::unique_ptr<SceneRenderer> renderer_;  ///< destroyed before the context that owns it
   Size size_;
+  /// The robot's meshes, read once for the model the views draw (a video's every frame).
+  std::unique_ptr<RobotGeometry> robot_;
+  const RobotModel* robotModel_ = nullptr;
 };
 
 /// Draws one view in an EGL context of its own (OffscreenRenderer for one picture).
