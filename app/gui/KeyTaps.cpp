@@ -45,7 +45,7 @@ void KeyTaps::key(int key, int action) {
   Key& k = keys_[static_cast<std::size_t>(key)];
   ImGuiIO& io = ImGui::GetIO();
   if (action == GLFW_PRESS) {
-    if (k.mustStayUp || k.tap) {
+    if (k.mustStayUp || k.tap || k.releasedThisFrame) {
       // ImGui must see the key up between two presses: show this one next frame.
       io.KeysDown[key] = k.tap;
       k.pressNext = true;
@@ -66,6 +66,8 @@ void KeyTaps::key(int key, int action) {
       // (Ctrl pressed a frame before S), so it is still down for this frame.
       io.KeysDown[key] = true;
       k.tap = true;
+    } else {
+      k.releasedThisFrame = true;  // down last frame: pressed again now, it must show up first
     }
   }
   refreshModifiers(io);
@@ -77,7 +79,7 @@ void KeyTaps::beginFrame() {
   for (int key = 0; key < kKeys; ++key) {
     Key& k = keys_[static_cast<std::size_t>(key)];
     const bool wasTap = k.tap;
-    k.pressedThisFrame = k.tap = k.mustStayUp = false;
+    k.pressedThisFrame = k.tap = k.mustStayUp = k.releasedThisFrame = false;
     if (wasTap) {
       io.KeysDown[key] = false;
       k.mustStayUp = true;

@@ -13,7 +13,8 @@ namespace pivot::app {
 /// same frame are replayed one per two frames (down, then up), so each one counts. A key held
 /// from an earlier frame and released after another went down in this frame (a fast chord
 /// split across two frames, as when an event wakes the sleeping window) stays down for this
-/// frame too.
+/// frame too. A key shown down last frame, released and pressed again in this frame's events, is
+/// shown up now and down at the next, so that press counts as well.
 class KeyTaps {
  public:
   /// Installs the callback on `window`; call after ImGui_ImplGlfw_InitForOpenGL. One at a time.
@@ -34,11 +35,12 @@ class KeyTaps {
 
   /// What ImGui is shown of one key this frame, besides the back end's KeysDown.
   struct Key {
-    bool pressedThisFrame = false;  ///< went down during this frame's events
-    bool tap = false;               ///< released already, but shown down this frame
-    bool mustStayUp = false;        ///< let go at this frame's start: shown up this frame
-    bool pressNext = false;         ///< pressed while it had to stay up: shown next frame
-    int queued = 0;                 ///< further taps, one shown per two frames
+    bool pressedThisFrame = false;   ///< went down during this frame's events
+    bool tap = false;                ///< released already, but shown down this frame
+    bool mustStayUp = false;         ///< let go at this frame's start: shown up this frame
+    bool pressNext = false;          ///< pressed while it had to stay up: shown next frame
+    bool releasedThisFrame = false;  ///< let go in this frame's events after showing down
+    int queued = 0;                  ///< further taps, one shown per two frames
   };
   static constexpr int kKeys = 512;  ///< ImGuiIO::KeysDown's size in ImGui 1.86
   GLFWwindow* window_;
