@@ -80,14 +80,13 @@ add_test(NAME gui_key_taps_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
           ${CMAKE_CURRENT_SOURCE_DIR}/gui/key_taps.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
 if(PIVOT_SANITIZE)
-  # A library the window loads and unloads before exit leaves strings LeakSanitizer can only
+  # The asan test preset sets ASAN_OPTIONS=intercept_tls_get_addr=0 (docs/reliability.md): the
+  # sanitizer runtime of clang 14 sometimes takes a dynamic TLS block for a glibc 2.19 one and its
+  # leak checker then dies reading garbage bounds. These tests replace ASAN_OPTIONS, so they repeat
+  # it. A library the window loads and unloads before exit leaves strings LeakSanitizer can only
   # report as "<unknown module>" (none of our frames): leaks are not checked for these tests.
   set_tests_properties(gui_window_smoke_under_xvfb gui_key_taps_under_xvfb gui_idle_under_xvfb
-                       PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
-  # At this test's exit LeakSanitizer's own tracer dies (SIGSEGV reading the main thread's
-  # dynamic TLS, whose recorded bounds are garbage) before it checks anything; with leak checks
-  # off, ASan and UBSan pass it. docs/reliability.md has the record.
-  set_tests_properties(gui_cancel_crowded_scene PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+                       PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0:intercept_tls_get_addr=0)
 endif()
 
 # Our implementations checked against well-known reference implementations.
