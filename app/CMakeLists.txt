@@ -26,6 +26,7 @@ add_executable(pivot
   commands/MotionCommand.cpp
   commands/PlanCommand.cpp
   commands/RenderCommand.cpp
+  commands/SimulateCommand.cpp
   commands/SteerCommand.cpp
   commands/SteerLine.cpp
   commands/ValidateCommand.cpp
@@ -33,7 +34,7 @@ add_executable(pivot
 target_include_directories(pivot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pivot PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                          PIVOT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pivot PRIVATE pivot_planner pivot_render CLI11::CLI11 Threads::Threads
+target_link_libraries(pivot PRIVATE pivot_planner pivot_simulate pivot_render CLI11::CLI11 Threads::Threads
                                     PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 # build/<preset>/pivot, where the README says it is.
 set_target_properties(pivot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

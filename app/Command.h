@@ -26,6 +26,7 @@ void addGuiCommand(CLI::App& app, CommandRun& run);
 void addMotionCommand(CLI::App& app, CommandRun& run);
 void addPlanCommand(CLI::App& app, CommandRun& run);
 void addRenderCommand(CLI::App& app, CommandRun& run);
+void addSimulateCommand(CLI::App& app, CommandRun& run);
 void addSteerCommand(CLI::App& app, CommandRun& run);
 void addValidateCommand(CLI::App& app, CommandRun& run);
 

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   CommandRun run;
   for (AddCommand add : {addDemoCommand, addCheckCommand, addPlanCommand, addBenchCommand,
                          addSteerCommand, addValidateCommand, addRenderCommand, addGuiCommand,
-                         addMotionCommand, addExportCommand})
+                         addMotionCommand, addSimulateCommand, addExportCommand})
     add(app, run);
 
   try {

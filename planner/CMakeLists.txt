@@ -44,6 +44,7 @@ add_library(pivot_planner
   motion/WholeBodyIk.cpp
   motion/MotionJson.cpp
   motion/MotionCheck.cpp
+  motion/BoxHold.cpp
   motion/MotionGenerator.cpp
   robot/RobotModel.cpp
   robot/Kinematics.cpp
@@ -66,3 +67,16 @@ find_package(urdfdom REQUIRED)
 find_library(PIVOT_POLYCLIPPING_LIBRARY polyclipping REQUIRED)
 target_link_libraries(pivot_planner PRIVATE ${PIVOT_POLYCLIPPING_LIBRARY})
 target_link_libraries(pivot_planner PRIVATE urdfdom::urdfdom_model)
+
+# The physics replay (planner/simulate): MuJoCo (Debian's libmujoco-dev 2.2.2) executes a
+# whole-body motion with contacts; see docs/simulation.md for why this engine. Found by hand:
+# the package's CMake file names a qhull include folder that no Debian package installs.
+find_path(PIVOT_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(PIVOT_MUJOCO_LIBRARY mujoco REQUIRED)
+add_library(pivot_simulate
+  simulate/MujocoScene.cpp
+  simulate/PhysicsReplay.cpp
+  simulate/SimulationReport.cpp
+)
+target_include_directories(pivot_simulate PRIVATE ${PIVOT_MUJOCO_INCLUDE_DIR})
+target_link_libraries(pivot_simulate PUBLIC pivot_planner PRIVATE ${PIVOT_MUJOCO_LIBRARY})

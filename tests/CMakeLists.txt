@@ -33,8 +33,10 @@ add_executable(pivot_unit_tests
   unit/WholeBodyIkTest.cpp
   unit/MotionTest.cpp
   unit/ExportTest.cpp
+  unit/BoxHoldTest.cpp
+  unit/SimulationTest.cpp
 )
-target_link_libraries(pivot_unit_tests PRIVATE pivot_planner fcl GTest::gtest_main)
+target_link_libraries(pivot_unit_tests PRIVATE pivot_planner pivot_simulate fcl GTest::gtest_main)
 target_compile_definitions(pivot_unit_tests PRIVATE
   PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PIVOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(pivot_unit_tests DISCOVERY_TIMEOUT 60)
@@ -132,6 +134,11 @@ target_link_libraries(pivot_bench_motion PRIVATE pivot_planner benchmark::benchm
 target_compile_definitions(pivot_bench_motion PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench_motion_smoke
   COMMAND pivot_bench_motion --benchmark_min_time=0.001 --benchmark_filter=Corridor)
+add_executable(pivot_bench_simulation bench/SimulationBench.cpp)
+target_link_libraries(pivot_bench_simulation PRIVATE pivot_simulate benchmark::benchmark)
+target_compile_definitions(pivot_bench_simulation PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_simulation_smoke
+  COMMAND pivot_bench_simulation --benchmark_filter=ShortPush)
 add_executable(pivot_bench_footprint bench/FootprintBench.cpp)
 target_link_libraries(pivot_bench_footprint PRIVATE pivot_planner benchmark::benchmark)
 target_compile_definitions(pivot_bench_footprint PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

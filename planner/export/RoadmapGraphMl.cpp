@@ -3,35 +3,13 @@
 #include <algorithm>
 
 #include "scene/NumberText.h"
+#include "scene/XmlText.h"
 
 namespace pivot {
 
 namespace {
 
 constexpr int kDigits = 9;
-
-std::string xmlText(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string nodeId(const RoadmapRef& ref, int index) {
   std::string out =

@@ -82,6 +82,9 @@ struct MotionLinks {
 struct Motion {
   std::string robot = "assets/hrp2/hrp2.urdf";
   double dt = 0.01;
+  /// The box's mass the frames' ZMP accounts for (the hands' forces on it); 0: the ZMP is the
+  /// cart-table one of the CoM alone.
+  double box_mass_kg = 0.0;
   MotionLinks links;
   std::vector<std::string> joint_names;
   std::vector<MotionFrame> frames;

@@ -1,11 +1,13 @@
 #include "motion/MotionCheck.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
 
 #include "collision/CollisionWorld.h"
+#include "motion/BoxHold.h"
 #include "motion/Fixed.h"
 #include "motion/ZmpPreviewControl.h"
 #include "robot/Hrp2.h"
@@ -131,6 +133,8 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
   feetShape.sole_width = s.sole_width;
 
   std::vector<Eigen::Isometry3d> poses;
+  // Where the hands hold the box, per grasped frame, for its forces in the ZMP.
+  std::vector<std::optional<std::array<Eigen::Vector3d, 2>>> handsAt(n);
   // The links' shapes in 3D; pairs that touch in half-sitting are not self-contact, and the
   // hands (the links from the wrist on, whose frames hold the box) may touch the box.
   const RobotBody body = hrp2Body(model);
@@ -212,6 +216,7 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
                  faces[0]->axis == 2)
           fail(i, "the hands do not hold two opposite side faces of the box");
       }
+      handsAt[i] = {poses[hands[0]].translation(), poses[hands[1]].translation()};
       for (int h = 0; h < 2; ++h) {
         const double error = (f.object * contact[h] - poses[hands[h]].translation()).norm();
         report.max_hand_error_m = std::max(report.max_hand_error_m, error);
@@ -258,14 +263,21 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
     }
   }
 
-  // The cart-table ZMP of the CoM trajectory inside the support polygon.
-  const std::vector<Eigen::Vector2d> zmp = cartTableZmp(coms, motion.dt);
+  // The ZMP inside the support polygon: the cart-table ZMP of the CoM trajectory, moved by the
+  // forces with which the hands hold the box (BoxHold) while they do.
+  std::vector<Eigen::Vector2d> zmp = cartTableZmp(coms, motion.dt);
+  const Eigen::Vector3d size(scene.object_sx, scene.object_sy, scene.object_sz);
   for (std::size_t i = 0; i < n; ++i) {
     const MotionFrame& f = motion.frames[i];
+    if (handsAt[i] && motion.box_mass_kg > 0.0) {
+      const auto& h = *handsAt[i];
+      zmp[i] = zmpWithHands(zmp[i], model.totalMass(), h,
+                            holdingForce(f.object, size, motion.box_mass_kg, (h[0] + h[1]) / 2.0));
+    }
     const double stored = (f.zmp - zmp[i]).norm();
     if (stored > 1e-3)
       fail(i, "the stored ZMP is " + fixed(stored * 1000.0, 1) +
-                  " mm from the cart-table ZMP of the CoM");
+                  " mm from the ZMP of the CoM and the hands' forces");
     const std::vector<Eigen::Vector2d> polygon = supportPolygon(
         stances[i], f.support != Support::Right, f.support != Support::Left, feetShape);
     const double margin = polygonMargin(polygon, zmp[i]);

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "collision/CollisionWorld.h"
+#include "motion/BoxHold.h"
 #include "motion/Fixed.h"
 #include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
@@ -316,6 +317,31 @@ double comHeight(const Interval& in, double tau, const MotionSettings& s) {
   return holding;
 }
 
+// The box's pose `tau` seconds into an interval.
+Eigen::Isometry3d boxPoseIn(const Interval& in, double tau,
+                            const std::vector<PivotingSequence>& sequences) {
+  const BoxState& b = in.box;
+  if (b.sequence < 0) return b.fixed;
+  const double u = b.moving ? smoothStep(tau / (in.t1 - in.t0)) : b.u;
+  return boxPoseAt(sequences[static_cast<std::size_t>(b.sequence)], b.phase, u);
+}
+
+// Where the hands press on the box and the force they apply to it (BoxHold), while they hold
+// it in this interval.
+struct HandPress {
+  std::array<Eigen::Vector3d, 2> points{};
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+};
+
+std::optional<HandPress> handPress(const Interval& in, const Eigen::Isometry3d& object,
+                                   const std::array<Eigen::Vector3d, 2>& points, const Scene& scene,
+                                   double gravity) {
+  if (in.hands != Hands::Hold || scene.object_mass <= 0.0) return std::nullopt;
+  const Eigen::Vector3d size(scene.object_sx, scene.object_sy, scene.object_sz);
+  return HandPress{points, holdingForce(object, size, scene.object_mass,
+                                        (points[0] + points[1]) / 2.0, gravity)};
+}
+
 }  // namespace
 
 HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings) {
@@ -378,8 +404,20 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
     for (int i = 0; i < periods; ++i) {
       const double t = i * period;
       while (k + 1 < intervals.size() && t >= intervals[k].t1) ++k;
-      reference[static_cast<std::size_t>(i)] =
-          zmpAt(intervals[k], std::min(t, intervals[k].t1), fs);
+      const double tk = std::min(t, intervals[k].t1);
+      reference[static_cast<std::size_t>(i)] = zmpAt(intervals[k], tk, fs);
+      // Holding the box, the hands' forces move the ZMP: the CoM's ZMP goes where the whole
+      // robot's then stays on the reference.
+      const Interval& in = intervals[k];
+      if (in.hands == Hands::Hold && in.contacts >= 0) {
+        const Eigen::Isometry3d object = boxPoseIn(in, tk - in.t0, timeline.sequences);
+        const HandContacts& hc = contacts[static_cast<std::size_t>(in.contacts)];
+        if (const auto press = handPress(in, object, {object * hc.points[0], object * hc.points[1]},
+                                         scene, settings.zmp.gravity))
+          reference[static_cast<std::size_t>(i)] =
+              cartZmpFor(reference[static_cast<std::size_t>(i)], model.totalMass(), press->points,
+                         press->force, settings.zmp.gravity);
+      }
       heightModel[static_cast<std::size_t>(i)] = intervals[k].hands == Hands::Free ? 1 : 0;
     }
   }
@@ -415,14 +453,17 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   }
   ik.setJointCosts(costs);
   const std::array<int, 4>& links = ik.frameLinks();
+  std::vector<std::optional<HandPress>> presses;  // per frame
 
   Motion& motion = result.motion;
   motion.robot = scene.robot.model;
   motion.dt = settings.dt;
+  motion.box_mass_kg = scene.object_mass;
   motion.joint_names = model.jointNames();
   motion.events = timeline.events;
   const int frameCount = static_cast<int>(std::floor(duration / settings.dt + 1e-9)) + 1;
   motion.frames.reserve(static_cast<std::size_t>(frameCount));
+  presses.reserve(static_cast<std::size_t>(frameCount));
 
   Eigen::Isometry3d base = solePose(stanceCenter(timeline.start));
   base.translation().z() = kHrp2HalfSittingWaistHeight;
@@ -478,12 +519,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
     targets.com = Eigen::Vector3d(c.x(), c.y(), comHeight(in, tau, settings));
 
     // Box and hands.
-    const BoxState& b = in.box;
-    Eigen::Isometry3d object = b.fixed;
-    if (b.sequence >= 0) {
-      const double u = b.moving ? smoothStep(tau / (in.t1 - in.t0)) : b.u;
-      object = boxPoseAt(timeline.sequences[static_cast<std::size_t>(b.sequence)], b.phase, u);
-    }
+    const Eigen::Isometry3d object = boxPoseIn(in, tau, timeline.sequences);
     if (cursor != startedInterval) {
       startedInterval = cursor;
       for (int h = 0; h < 2; ++h)
@@ -536,7 +572,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       }
     }
 
-    const WholeBodyIkReport r =
+    WholeBodyIkReport r =
         ik.solve(targets, base, q, i == 0 ? kInitialIterations : 0, i == 0 ? 0.0 : settings.dt);
     if (i == 0) {
       // The free hands' rest places, from the converged standing posture.
@@ -552,6 +588,17 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
             (toWaist * ik.linkPoses()[wrist].translation()).y() -
             (toWaist * ik.linkPoses()[shoulders[static_cast<std::size_t>(h)]].translation()).y();
       }
+      // The first frame already holds the free hands at their rest places: otherwise the arms
+      // would swing there at full joint speed in the next frames, jerking the whole body.
+      bool moved = false;
+      for (int h = 0; h < 2; ++h)
+        if (!targets.hands[static_cast<std::size_t>(h)] &&
+            (in.hands == Hands::Free || in.contacts < 0)) {
+          targets.hands[static_cast<std::size_t>(h)] =
+              base * restInWaist[static_cast<std::size_t>(h)];
+          moved = true;
+        }
+      if (moved) r = ik.solve(targets, base, q, kInitialIterations, 0.0);
     }
     // The IK's shortfalls, said as what the robot cannot do.
     const std::string where = segmentLabel(plan, in.segment) + ": t = " + fixed(t, 2) + " s: ";
@@ -570,6 +617,12 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
                                       fixed(worst * 100.0, 1) + " cm away)");
     }
 
+    // The box's forces in the frame's ZMP, where the hands are (as the checks see them).
+    presses.push_back(
+        handPress(in, object,
+                  {ik.linkPoses()[links[2]].translation(), ik.linkPoses()[links[3]].translation()},
+                  scene, settings.zmp.gravity));
+
     MotionFrame frame;
     frame.t = t;
     frame.base = base;
@@ -587,7 +640,10 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   coms.reserve(motion.frames.size());
   for (const MotionFrame& f : motion.frames) coms.push_back(f.com);
   const std::vector<Eigen::Vector2d> zmp = cartTableZmp(coms, settings.dt, settings.zmp.gravity);
-  for (std::size_t i = 0; i < zmp.size(); ++i) motion.frames[i].zmp = zmp[i];
+  for (std::size_t i = 0; i < zmp.size(); ++i)
+    motion.frames[i].zmp = presses[i] ? zmpWithHands(zmp[i], model.totalMass(), presses[i]->points,
+                                                     presses[i]->force, settings.zmp.gravity)
+                                      : zmp[i];
 
   result.checks = checkMotion(scene, world, model, motion, settings.checks);
   MotionSummary& summary = motion.summary;

@@ -131,6 +131,10 @@ std::string motionToText(const Motion& m) {
   appendString(out, m.robot);
   out += ",\n  \"dt\": ";
   appendNumber(out, m.dt, 9);
+  if (m.box_mass_kg > 0.0) {
+    out += ",\n  \"box_mass_kg\": ";
+    appendNumber(out, m.box_mass_kg, 9);
+  }
   out += ",\n  \"links\": {\"left_sole\": ";
   appendString(out, m.links.left_sole);
   out += ", \"right_sole\": ";
@@ -219,6 +223,7 @@ Motion parseMotion(const Json& doc, const std::string& file) {
   Motion m;
   m.robot = root.at("robot").string();
   m.dt = root.at("dt").inRange(1e-6, 1.0);
+  if (auto mass = root.find("box_mass_kg")) m.box_mass_kg = mass->inRange(0.0, 1000.0);
   const JsonReader links = root.at("links");
   links.expectObject();
   m.links.left_sole = links.at("left_sole").string();

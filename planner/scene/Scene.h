@@ -66,6 +66,10 @@ struct Scene {
   std::string note;
   Bounds bounds;
   double object_sx = 0.5, object_sy = 0.5, object_sz = 0.7;
+  /// The box's mass, kg, and its Coulomb friction on the floor: what the motion's balance
+  /// and the physics replay assume (the planner does not use them).
+  double object_mass = 10.0;
+  double object_friction = 0.6;
   RobotSpec robot;
   bool grasps_are_faces = true;  ///< "grasps": "faces"; otherwise an explicit list
   std::vector<Pose2> grasps;     ///< robot poses in the object frame, in order

@@ -159,6 +159,8 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
   scene.object_sx = size(objectSize.at(0), kBodySize);
   scene.object_sy = size(objectSize.at(1), kBodySize);
   scene.object_sz = size(objectSize.at(2), kBodySize);
+  if (auto m = object.find("mass")) scene.object_mass = m->inRange(0.0, 1000.0);
+  if (auto f = object.find("friction")) scene.object_friction = f->inRange(0.0, 5.0);
 
   if (auto r = root.find("robot")) {
     r->expectObject();
@@ -214,7 +216,7 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
     Json e = unknownMembers(doc[key], known);
     if (!e.empty()) scene.extra[key] = e;
   };
-  keepSection("object", {"size"});
+  keepSection("object", {"size", "mass", "friction"});
   keepSection("robot", {"model", "footprint", "height", "grasp_gap"});
   keepSection("planner",
               {"turning_radius", "seed", "time_limit_s", "walk_turning_radius", "walk_linear_max"});
@@ -229,6 +231,11 @@ Json sceneToJson(const Scene& scene) {
   out["bounds"] =
       Json::array({scene.bounds.xmin, scene.bounds.ymin, scene.bounds.xmax, scene.bounds.ymax});
   out["object"] = {{"size", Json::array({scene.object_sx, scene.object_sy, scene.object_sz})}};
+  // Written only when set: most scenes keep the defaults.
+  const Scene defaults;
+  if (scene.object_mass != defaults.object_mass) out["object"]["mass"] = scene.object_mass;
+  if (scene.object_friction != defaults.object_friction)
+    out["object"]["friction"] = scene.object_friction;
   out["robot"] = {{"model", scene.robot.model},
                   {"footprint", Json::array({scene.robot.depth, scene.robot.width})},
                   {"height", scene.robot.height},

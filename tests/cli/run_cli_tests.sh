@@ -38,6 +38,7 @@ expect 0 "help" -- "$pivot" --help
 for sub in demo check plan bench steer validate render gui; do contains "help lists $sub" "$out" "$sub"; done
 contains "help lists motion" "$out" "motion"
 contains "help lists export" "$out" "export"
+contains "help lists simulate" "$out" "simulate"
 expect 2 "no subcommand" -- "$pivot"
 expect 2 "unknown subcommand" -- "$pivot" frobnicate
 
@@ -208,6 +209,39 @@ contains "video without ffmpeg message" "$err" "ffmpeg is not installed; install
 [ ! -e "$tmp/none.mp4" ] || fail "a video without ffmpeg left a file"
 expect 2 "video with a time" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --video "$tmp/x.mp4" --time 3
 expect 2 "picture and video" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --video "$tmp/x.mp4" --out "$tmp/x.png"
+
+# pivot simulate: the corridor's motion in MuJoCo; the report, the simulated motion and the one
+# line agree; the exit code is the verdict; bad input is refused before anything is written.
+expect_any() {  # expect_any DESCRIPTION -- COMMAND...: exit 0 or 1, output in $out and $err
+  local what=$1
+  shift 2
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  code=$?
+  out=$(cat "$tmp/out")
+  err=$(cat "$tmp/err")
+  [ "$code" = 0 ] || [ "$code" = 1 ] || fail "$what: exit $code, expected 0 or 1; stderr: $err"
+}
+expect_any "simulate the corridor" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --out "$tmp/sim.json" --motion-out "$tmp/sim.motion.json" --quiet
+contains "simulate line" "$out" "corridor: "
+contains "simulate line speed" "$out" "x real time"
+contains "simulate warns of the mesh column" "$err" "warning: column: mesh obstacles are not simulated"
+contains "simulation report format" "$(head -c 200 "$tmp/sim.json")" '"format": "pivot-simulation/1"'
+if [ "$code" = 0 ]; then
+  contains "passing report" "$(cat "$tmp/sim.json")" '"ok": true'
+else
+  contains "failing line" "$out" "FAILED: t = "
+  contains "failing report" "$(cat "$tmp/sim.json")" '"ok": false'
+fi
+expect 0 "render the simulated motion" -- "$pivot" render tests/data/corridor.json --motion "$tmp/sim.motion.json" --time 5 --size 160x120 --out "$tmp/sim.png"
+expect 1 "simulate with a grip too weak" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --grip 5 --quiet
+contains "weak grip loses the box" "$out" "the box"
+expect 2 "simulate a plan given as the motion" -- "$pivot" simulate tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/nosim.json"
+contains "simulate plan message" "$err" "corridor_plan.json"
+[ ! -e "$tmp/nosim.json" ] || fail "a refused simulation wrote a report"
+expect 2 "simulate a missing motion" -- "$pivot" simulate tests/data/corridor.json "$tmp/none.json"
+contains "simulate missing motion message" "$err" "$tmp/none.json: cannot open file"
+expect 2 "simulate with a negative box mass" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --box-mass -1
+expect 2 "simulate into a missing folder" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --out "$tmp/no/such/report.json"
 
 # Every GUI shortcut the F1 overlay lists is in docs/gui.md's table, word for word.
 expect 0 "gui shortcuts" -- "$pivot" gui --shortcuts

@@ -1,8 +1,9 @@
 // Whole-body motions of planned reference scenes. Every check of issue 6 is recomputed here from
 // the frames alone (forward kinematics of the HRP-2 model, the scene's obstacles), not taken
 // from the generator's report: hands on the box, feet in support still, joints within limits,
-// the cart-table ZMP inside the support polygon, box and feet clear of obstacles. Then the file
-// format, determinism, the checker catching broken motions, and plans that cannot be executed.
+// the ZMP (cart-table, with the hands' forces on the box) inside the support polygon, box and feet
+// clear of obstacles. Then the file format, determinism, the checker catching broken motions, and
+// plans that cannot be executed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 
 #include "TestFiles.h"
 #include "collision/CollisionWorld.h"
+#include "motion/BoxHold.h"
 #include "motion/MotionCheck.h"
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
@@ -229,7 +231,23 @@ void expectZmpInsideTheSupportPolygon(const Generated& gen) {
     EXPECT_LT((com.back() - f.com).norm(), 1e-9);
     stances.push_back({floorPose(poses[l.soles[0]]), floorPose(poses[l.soles[1]])});
   }
-  const std::vector<Eigen::Vector2d> zmp = cartTableZmp(com, m.dt);
+  // The cart-table ZMP of the CoM, moved while grasped by the forces that hold the box.
+  std::vector<Eigen::Vector2d> zmp = cartTableZmp(com, m.dt);
+  EXPECT_EQ(m.box_mass_kg, gen.scene.object_mass);
+  const Eigen::Vector3d size(gen.scene.object_sx, gen.scene.object_sy, gen.scene.object_sz);
+  int pressed = 0;
+  for (std::size_t i = 0; i < zmp.size(); ++i) {
+    const MotionFrame& f = m.frames[i];
+    if (!f.grasp) continue;
+    forwardKinematics(hrp2(), f.base, f.q, poses);
+    const std::array<Eigen::Vector3d, 2> hands = {poses[l.hands[0]].translation(),
+                                                  poses[l.hands[1]].translation()};
+    const Eigen::Vector3d force =
+        holdingForce(f.object, size, m.box_mass_kg, (hands[0] + hands[1]) / 2.0);
+    pressed += force.norm() > 1.0;
+    zmp[i] = zmpWithHands(zmp[i], hrp2().totalMass(), hands, force);
+  }
+  EXPECT_GT(pressed, 1000);      // the hands hold the box tilted for most of the pivots
   const FootstepSettings soles;  // 0.24 x 0.138, the URDF's
   double margin = 1.0;
   int single = 0;

@@ -1,0 +1,52 @@
+#pragma once
+
+namespace pivot {
+
+/// What the physics replay assumes about the world and the robot's servos, and the tolerances
+/// it judges the result by. docs/simulation.md gives the reasons for each default.
+struct PhysicsSettings {
+  // The box and the floor.
+  double box_mass_kg = 10.0;
+  /// Coulomb friction between the box and the floor (and the obstacles).
+  double box_friction = 0.6;
+  /// Coulomb friction between the robot's soles and the floor.
+  double foot_friction = 1.0;
+  /// Torsional friction of the soles, m: the moment about the normal a sole resists per newton
+  /// pressing it (a patch about 0.05 m across, not a point).
+  double foot_torsional_friction = 0.05;
+
+  // Integration.
+  double timestep_s = 0.001;
+
+  // Joint servos: torque = kp (q_ref - q) + kd (qdot_ref - qdot), clamped to the URDF effort.
+  double leg_kp = 20000.0;  ///< N m / rad, the joints between the root and the soles
+  double leg_kd = 100.0;    ///< N m s / rad
+  double kp = 5000.0;       ///< every other joint
+  double kd = 50.0;
+  /// Reflected rotor inertia of each joint's motor and gear, kg m^2.
+  double armature = 0.1;
+
+  // The grasp model: while the motion says the hands hold the box, a spring-damper joins each
+  // hand's contact point to its point on the box and the hand's orientation to the one it had
+  // on the box when the grasp began, with equal and opposite forces and torques on both,
+  // bounded in magnitude (a grip that slips beyond them).
+  double grasp_stiffness = 5000.0;            ///< N / m
+  double grasp_damping = 100.0;               ///< N s / m
+  double grasp_max_force_n = 250.0;           ///< per hand
+  double grasp_rotational_stiffness = 500.0;  ///< N m / rad
+  double grasp_rotational_damping = 5.0;      ///< N m s / rad
+  double grasp_max_torque_nm = 10.0;          ///< per hand
+
+  // Tolerances of the verdict.
+  /// The root link tilts at most this far from upright, degrees.
+  double max_tilt_deg = 30.0;
+  /// The root link stays at most this far below its planned height, m.
+  double max_base_drop_m = 0.2;
+  /// The box ends this close to its planned goal pose, m and degrees.
+  double goal_position_tol_m = 0.05;
+  double goal_angle_tol_deg = 5.0;
+  /// The box is lost (the run stops) when it strays this far from its planned pose, m.
+  double box_lost_m = 0.3;
+};
+
+}  // namespace pivot

@@ -1,0 +1,163 @@
+// The physics replay (simulate/): the short push's motion run in MuJoCo stands and delivers the
+// box; a box too heavy for the robot or a grip too weak for the box fails, with the time and
+// cause; same input, same result; a motion that does not fit the robot is refused.
+#include <gtest/gtest.h>
+
+#include "TestFiles.h"
+#include "collision/CollisionWorld.h"
+#include "motion/MotionGenerator.h"
+#include "motion/MotionJson.h"
+#include "optimize/PlanningRun.h"
+#include "scene/JsonReader.h"
+#include "scene/SceneJson.h"
+#include "simulate/MujocoScene.h"
+#include "simulate/PhysicsReplay.h"
+#include "simulate/SimulationReport.h"
+
+namespace pivot {
+namespace {
+
+const RobotModel& hrp2() {
+  static const RobotModel model = RobotModel::load(test::sourceFile("assets/hrp2/hrp2.urdf"));
+  return model;
+}
+
+struct ShortPush {
+  Scene scene;
+  Motion motion;
+};
+
+// The 0.6 m push planned and made into a whole-body motion once per test program.
+const ShortPush& shortPush() {
+  static const ShortPush push = [] {
+    ShortPush p;
+    p.scene = loadScene(test::testData("short_push.json"));
+    RegraspSettings settings;
+    settings.seed = 1;
+    RegraspPlanner planner(p.scene, settings);
+    const Plan plan = runPlanning(planner, p.scene, settings).plan;
+    const CollisionWorld world(p.scene);
+    MotionResult r = generateMotion(p.scene, plan, hrp2(), world);
+    EXPECT_TRUE(r.ok) << r.message;
+    p.motion = std::move(r.motion);
+    return p;
+  }();
+  return push;
+}
+
+PhysicsSettings physicsOf(const Scene& scene) {
+  PhysicsSettings s;
+  s.box_mass_kg = scene.object_mass;
+  s.box_friction = scene.object_friction;
+  return s;
+}
+
+TEST(Simulation, ShortPushStandsAndDeliversTheBox) {
+  const ShortPush& p = shortPush();
+  ASSERT_FALSE(p.motion.frames.empty());
+  const PhysicsSettings settings = physicsOf(p.scene);
+  const SimulationResult r = simulateMotion(hrp2(), p.scene, p.motion, settings);
+  EXPECT_TRUE(r.ok) << r.failure;
+  EXPECT_TRUE(r.failure.empty());
+  EXPECT_NEAR(r.simulated_s, r.duration_s, 0.02);
+  EXPECT_LT(r.max_tilt_deg, 10.0);
+  EXPECT_LT(r.final_box_position_error_m, settings.goal_position_tol_m);
+  EXPECT_LT(r.final_box_angle_error_deg, settings.goal_angle_tol_deg);
+  // The hands did hold the box.
+  EXPECT_GT(r.max_hand_force_n, 10.0);
+  EXPECT_GT(r.max_hand_torque_nm, 0.0);
+  // A sample and a simulated frame for every step between two frames of the motion.
+  EXPECT_EQ(r.samples.size(), p.motion.frames.size() - 1);
+  EXPECT_EQ(r.simulated.frames.size(), r.samples.size());
+  EXPECT_EQ(r.simulated.joint_names, p.motion.joint_names);
+  // The soles carried the robot's weight while it stood.
+  EXPECT_NEAR(r.samples[50].sole_force_n, hrp2().totalMass() * 9.81, 30.0);
+  EXPECT_TRUE(r.samples[50].has_zmp);
+  EXPECT_GT(r.samples[50].zmp_margin_m, 0.0);
+
+  const Json report = simulationReportJson(r, settings, "scene.json", "motion.json");
+  EXPECT_EQ(report["format"], "pivot-simulation/1");
+  EXPECT_EQ(report["ok"], true);
+  EXPECT_EQ(report["samples"]["t"].size(), r.samples.size());
+  EXPECT_NE(simulationLine(r).find("upright, box at its goal"), std::string::npos);
+}
+
+TEST(Simulation, TooHeavyABoxIsLost) {
+  const ShortPush& p = shortPush();
+  PhysicsSettings settings = physicsOf(p.scene);
+  settings.box_mass_kg = 100.0;  // the motion balances 10 kg
+  const SimulationResult r = simulateMotion(hrp2(), p.scene, p.motion, settings);
+  EXPECT_FALSE(r.ok);
+  EXPECT_GT(r.failure_t, 0.0);
+  EXPECT_LT(r.failure_t, r.duration_s);
+  EXPECT_NE(r.failure.find("t = "), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.failure.find("the box is lost") != std::string::npos ||
+              r.failure.find("fell") != std::string::npos)
+      << r.failure;
+  // The run stops at the failure.
+  EXPECT_NEAR(r.samples.back().t, r.failure_t, 0.011);
+  EXPECT_NE(simulationLine(r).find("FAILED: " + r.failure), std::string::npos);
+}
+
+TEST(Simulation, TooWeakAGripLosesTheBox) {
+  const ShortPush& p = shortPush();
+  PhysicsSettings settings = physicsOf(p.scene);
+  settings.grasp_max_force_n = 20.0;
+  const SimulationResult r = simulateMotion(hrp2(), p.scene, p.motion, settings);
+  EXPECT_FALSE(r.ok);
+  EXPECT_GT(r.hand_saturated_fraction, 0.1);
+  EXPECT_NE(r.failure.find("the box"), std::string::npos) << r.failure;
+}
+
+TEST(Simulation, SameInputGivesTheSameReplay) {
+  const ShortPush& p = shortPush();
+  Motion part = p.motion;
+  part.frames.resize(600);  // the walk, the grasp and the first pivots
+  const PhysicsSettings settings = physicsOf(p.scene);
+  const SimulationResult a = simulateMotion(hrp2(), p.scene, part, settings);
+  const SimulationResult b = simulateMotion(hrp2(), p.scene, part, settings);
+  EXPECT_EQ(motionToText(a.simulated), motionToText(b.simulated));
+  EXPECT_EQ(a.failure, b.failure);
+}
+
+TEST(Simulation, RefusesAMotionOfAnotherRobot) {
+  const ShortPush& p = shortPush();
+  Motion other = p.motion;
+  other.joint_names.back() = "NOT_A_JOINT";
+  EXPECT_THROW(simulateMotion(hrp2(), p.scene, other, physicsOf(p.scene)), InputError);
+  Motion one = p.motion;
+  one.frames.resize(1);
+  EXPECT_THROW(simulateMotion(hrp2(), p.scene, one, physicsOf(p.scene)), InputError);
+}
+
+TEST(MujocoScene, DescribesRobotBoxFloorAndObstacles) {
+  Scene scene = loadScene(test::testData("short_push.json"));
+  BoxObstacle wall;
+  wall.cx = 3.0;
+  scene.obstacles.push_back({"wall", wall, Json::object()});
+  MeshObstacle mesh;
+  mesh.file = "column.obj";
+  scene.obstacles.push_back({"column", mesh, Json::object()});
+  const MujocoScene m = buildMujocoScene(hrp2(), scene, PhysicsSettings{});
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = m.mjcf.find(what); at != std::string::npos;
+         at = m.mjcf.find(what, at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<freejoint"), 2u);  // the robot's root and the box
+  EXPECT_EQ(count("<motor "), static_cast<std::size_t>(hrp2().dof()));
+  EXPECT_EQ(
+      count("<inertial "), 1u + [] {
+        std::size_t massive = 0;
+        for (const RobotLink& link : hrp2().links()) massive += link.mass > 0;
+        return massive;
+      }());
+  EXPECT_EQ(count("name=\"obstacle:wall\""), 1u);
+  ASSERT_EQ(m.left_out.size(), 1u);
+  EXPECT_EQ(m.left_out[0], "column: mesh obstacles are not simulated");
+}
+
+}  // namespace
+}  // namespace pivot
