@@ -51,9 +51,15 @@ Status OffscreenRenderer::draw(const OffscreenView& view, Image& out) {
     robot_->build(standingBase(*view.model, q, state.robot), q, robotBody);
   }
 
+  DrawList simulated;
+  if (view.motion && view.simulated && !view.simulated->frames.empty() && view.model)
+    buildSimulatedBody(*robot_, scene, *view.simulated,
+                       frameAt(*view.simulated, view.time.value_or(0.0)), simulated);
+
   Frame frame;
   frame.scene = &scene;
   frame.robot = robotBody.empty() ? nullptr : &robotBody;
+  frame.simulated = simulated.empty() ? nullptr : &simulated;
   frame.robotContacts = robotContacts;
   frame.plan = view.plan;
   frame.roadmaps = view.roadmaps;

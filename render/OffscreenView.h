@@ -30,6 +30,9 @@ struct OffscreenView {
   /// stands in its standing posture.
   const Motion* motion = nullptr;
   std::optional<double> time;
+  /// With a motion: the physics replay of it (`pivot simulate --motion-out`), its robot and box
+  /// at the same time drawn see-through over the planned ones, with its measured ZMP.
+  const Motion* simulated = nullptr;
   /// The robot model to draw: the motion's, or the scene's for a plan at a time. Without one
   /// the robot is drawn as its footprint.
   const RobotModel* model = nullptr;

@@ -37,6 +37,7 @@ inline constexpr Rgba kSupportEdge{0.55f, 0.10f, 0.05f, 1.0f};       // the box'
 inline constexpr Rgba kRobot{0.80f, 0.82f, 0.86f, 1.0f};             // links without a material
 inline constexpr Rgba kContact{0.90f, 0.10f, 0.10f, 1.0f};           // links touching something
 inline constexpr Rgba kFootprintOutline{0.10f, 0.80f, 0.25f, 1.0f};  // what planning sees
+inline constexpr Rgba kSimulated{0.95f, 0.30f, 0.05f, 0.45f};  // the physics replay, see-through
 
 // Roadmaps: the object roadmap in greys and black, each grasp in a hue of its own, the regrasp
 // roadmap in red like the regrasp points, diffusion in magenta.

@@ -103,4 +103,30 @@ Eigen::Isometry3d standingBase(const RobotModel& model, const Eigen::VectorXd& q
   return place * Eigen::Translation3d(-mid);
 }
 
+void buildSimulatedBody(const RobotGeometry& robot, const Scene& scene, const Motion& motion,
+                        const MotionFrame& frame, DrawList& out) {
+  robot.build(motion, frame, out);
+  for (Vertex& v : out.triangles) {
+    v.r = palette::kSimulated.r;
+    v.g = palette::kSimulated.g;
+    v.b = palette::kSimulated.b;
+    v.a = palette::kSimulated.a;
+  }
+  const Eigen::Vector3d half(scene.object_sx / 2, scene.object_sy / 2, scene.object_sz / 2);
+  Rgba edge = palette::kSimulated;
+  edge.a = 1.0f;
+  for (int i = 0; i < 8; ++i)
+    for (int axis = 0; axis < 3; ++axis) {
+      const int j = i | (1 << axis);
+      if (j == i) continue;
+      auto corner = [&](int k) {
+        return frame.object * Eigen::Vector3d(k & 1 ? half.x() : -half.x(),
+                                              k & 2 ? half.y() : -half.y(),
+                                              k & 4 ? half.z() : -half.z());
+      };
+      out.line(corner(i), corner(j), edge);
+    }
+  out.marker(frame.zmp.x(), frame.zmp.y(), 0.01, MarkerShape::Diamond, 10.0, edge);
+}
+
 }  // namespace pivot::render

@@ -8,6 +8,7 @@
 #include "geometry/Pose2.h"
 #include "motion/Motion.h"
 #include "robot/RobotModel.h"
+#include "scene/Scene.h"
 
 namespace pivot::render {
 
@@ -48,5 +49,10 @@ Eigen::VectorXd configurationByName(const RobotModel& model, const std::vector<s
 /// the floor pose; otherwise the root at the floor pose itself.
 Eigen::Isometry3d standingBase(const RobotModel& model, const Eigen::VectorXd& q,
                                const Pose2& floor);
+
+/// A physics replay's robot at `frame` in one see-through colour (palette::kSimulated), the
+/// box's edges and the measured ZMP (the frame's `zmp`), to draw over the planned robot.
+void buildSimulatedBody(const RobotGeometry& robot, const Scene& scene, const Motion& motion,
+                        const MotionFrame& frame, DrawList& out);
 
 }  // namespace pivot::render

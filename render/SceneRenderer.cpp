@@ -159,6 +159,8 @@ std::vector<LegendEntry> SceneRenderer::legendFor(const Frame& f) {
   }
   if (f.robot != nullptr && f.robotContacts && l.has(Layer::Robot) && l.has(Layer::Contacts))
     out.push_back({S::Box, {}, palette::kContact, "link touching"});
+  if (f.simulated != nullptr && l.has(Layer::Robot))
+    out.push_back({S::Box, {}, palette::kSimulated, "simulated (MuJoCo)"});
   return out;
 }
 
@@ -365,6 +367,13 @@ Status SceneRenderer::draw(RenderContext& context, const CameraView& camera, con
       buildRobotFootprint(*f.scene, state->robot, camera, perFrame);
   }
   if (f.plan != nullptr && f.layers.has(Layer::Plan)) buildRegraspMarkers(*f.plan, perFrame);
+  // See-through, so after every solid.
+  if (f.simulated != nullptr && f.layers.has(Layer::Robot)) {
+    const DrawList& sim = *f.simulated;
+    perFrame.triangles.insert(perFrame.triangles.end(), sim.triangles.begin(), sim.triangles.end());
+    perFrame.lines.insert(perFrame.lines.end(), sim.lines.begin(), sim.lines.end());
+    perFrame.markers.insert(perFrame.markers.end(), sim.markers.begin(), sim.markers.end());
+  }
   if (f.highlight != nullptr) {
     perFrame.lines.insert(perFrame.lines.end(), f.highlight->lines.begin(),
                           f.highlight->lines.end());

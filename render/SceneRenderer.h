@@ -41,6 +41,8 @@ struct Frame {
   const DrawList* robot = nullptr;
   /// Some of the robot's links are drawn in the contact colour (the legend says so).
   bool robotContacts = false;
+  /// The physics replay's robot and box (see-through, in one colour) over the planned ones.
+  const DrawList* simulated = nullptr;
   /// The box's full pose (a whole-body motion's frame, tilted while pivoting), drawn instead of
   /// the flat box at start or at the playback time.
   std::optional<Eigen::Isometry3d> box;

@@ -14,7 +14,10 @@
 #include "render/Png.h"
 #include "render/RobotGeometry.h"
 #include "render/SceneRenderer.h"
+#include "scene/AtomicFile.h"
 #include "scene/SceneJson.h"
+#include "simulate/PhysicsReplay.h"
+#include "simulate/SimulationReport.h"
 #include "trace/TraceJson.h"
 
 namespace pivot::app {
@@ -30,15 +33,17 @@ struct DemoArgs {
 // One picture of the contact sheet: the motion's frame at time t, seen from behind the robot.
 render::Status renderMotionFrame(render::SceneRenderer& renderer, render::EglContext& context,
                                  const Scene& scene, const Plan& plan, const Motion& motion,
-                                 const render::RobotGeometry& body, double t,
-                                 const std::string& caption, render::Image& out) {
+                                 const Motion* simulated, const render::RobotGeometry& body,
+                                 double t, const std::string& caption, render::Image& out) {
   const MotionFrame& frame = frameAt(motion, t);
-  render::DrawList robot;
+  render::DrawList robot, physics;
   body.build(motion, frame, robot);
+  if (simulated) buildSimulatedBody(body, scene, *simulated, frameAt(*simulated, t), physics);
   render::Frame f;
   f.scene = &scene;
   f.plan = &plan;
   f.robot = &robot;
+  f.simulated = simulated ? &physics : nullptr;
   f.box = frame.object;
   f.caption = caption;
   f.layers.set(render::Layer::Legend, false);
@@ -106,13 +111,35 @@ int runDemo(const DemoArgs& args) {
             << " steps, made in " << sum.generation_time_s << " s ("
             << (out / "motion.json").string() << ")\n";
 
-  // Contact sheet: start, the first two regrasps, goal.
+  // The motion in MuJoCo (docs/simulation.md).
+  PhysicsSettings physics;
+  physics.box_mass_kg = scene.object_mass;
+  physics.box_friction = scene.object_friction;
+  SimulationResult simulation;
+  try {
+    simulation = simulateMotion(model, scene, motion.motion, physics);
+    writeFileAtomically(out / "simulation.json",
+                        simulationReportJson(simulation, physics, scene.source.string(),
+                                             (out / "motion.json").string())
+                                .dump(1) +
+                            "\n");
+  } catch (const InputError& e) {
+    std::cerr << "pivot demo: " << e.what() << "\n";
+    return kBadInput;
+  }
+  std::cout << "physics: " << simulationLine(simulation) << " ("
+            << (out / "simulation.json").string() << ")\n";
+
+  // Contact sheet: start, the first two regrasps, goal, and the physics where it ends (the
+  // simulated robot and box see-through over the planned ones).
   std::vector<std::pair<double, std::string>> moments = {{0.0, "start"}};
   int releases = 0;
   for (const MotionEvent& e : motion.motion.events)
     if (e.type == MotionEventType::Release && releases < 2)
       moments.push_back({e.t, "regrasp " + std::to_string(++releases)});
   moments.push_back({motion.motion.frames.back().t, "goal"});
+  const double physicsEnd = simulation.simulated.frames.back().t;
+  moments.push_back({physicsEnd, simulation.ok ? "MuJoCo: at the goal" : "MuJoCo: failed"});
   const render::Size tile{640, 400};
   std::unique_ptr<render::EglContext> context;
   if (render::Status s = render::EglContext::create(tile, context); !s.ok()) {
@@ -133,8 +160,10 @@ int runDemo(const DemoArgs& args) {
       std::snprintf(caption, sizeof caption, "%s, t = %.1f s", moments[i].second.c_str(),
                     moments[i].first);
       render::Image picture;
-      s = renderMotionFrame(*renderer, *context, scene, plan, motion.motion, body, moments[i].first,
-                            caption, picture);
+      const bool last = i + 1 == moments.size();
+      s = renderMotionFrame(*renderer, *context, scene, plan, motion.motion,
+                            last ? &simulation.simulated : nullptr, body, moments[i].first, caption,
+                            picture);
       if (!s.ok()) break;
       const int ox = static_cast<int>(i) % columns * tile.width,
                 oy = static_cast<int>(i) / columns * tile.height;
@@ -167,8 +196,8 @@ int runDemo(const DemoArgs& args) {
       std::cerr << "pivot demo: no video: " << r.status.message << "\n";
       return r.status.code == render::Status::Code::NoDisplay ? kNoDisplay : kBadInput;
     }
-    std::cout << "video: " << (out / "playback.mp4").string() << " (" << r.frames
-              << " frames, " << options.speed << "x real time)\n";
+    std::cout << "video: " << (out / "playback.mp4").string() << " (" << r.frames << " frames, "
+              << options.speed << "x real time)\n";
   } catch (const InputError& e) {
     std::cerr << "pivot demo: " << e.what() << "\n";
     return kBadInput;
@@ -183,10 +212,11 @@ void addDemoCommand(CLI::App& app, CommandRun& run) {
   CLI::App* sub = app.add_subcommand(
       "demo",
       "The main job without a display: check the two-passage scene, plan it, make HRP-2's "
-      "whole-body motion and draw a contact sheet (start, regrasps, goal) to PNG");
+      "whole-body motion, execute it in MuJoCo and draw a contact sheet (start, regrasps, goal, "
+      "where the physics ends) to PNG");
   sub->add_option("SCENE", args->scene, "scene to use")->capture_default_str();
   sub->add_option("--out", args->out,
-                  "folder for plan.json, trace.json, motion.json and "
+                  "folder for plan.json, trace.json, motion.json, simulation.json and "
                   "contact_sheet.png")
       ->capture_default_str();
   sub->add_flag("--video", args->video,

@@ -28,6 +28,7 @@ struct RenderArgs {
   std::string plan;
   std::string trace;
   std::string motion;
+  std::string simulation;
   std::optional<long long> step;
   std::string phase;
   std::optional<double> time;
@@ -136,6 +137,10 @@ int runRender(const RenderArgs& args) {
     std::cerr << "pivot render: --step and --phase need --trace\n";
     return kBadInput;
   }
+  if (!args.simulation.empty() && args.motion.empty()) {
+    std::cerr << "pivot render: --simulation needs --motion (the motion it replays)\n";
+    return kBadInput;
+  }
   if (args.time && args.plan.empty() && args.motion.empty()) {
     std::cerr << "pivot render: --time needs --plan or --motion\n";
     return kBadInput;
@@ -161,9 +166,10 @@ int runRender(const RenderArgs& args) {
 
   std::optional<Plan> plan;
   std::optional<TraceFile> trace;
-  std::optional<Motion> motion;
+  std::optional<Motion> motion, simulation;
   try {
     checkWritable(args.video.empty() ? args.out : args.video);
+    if (!args.simulation.empty()) simulation = loadMotion(args.simulation);
     if (!args.plan.empty()) plan = loadPlan(args.plan);
     if (!args.trace.empty()) trace = loadTrace(args.trace);
     if (!args.motion.empty()) motion = loadMotion(args.motion);
@@ -248,6 +254,7 @@ int runRender(const RenderArgs& args) {
   view.roadmaps = roadmaps ? &*roadmaps : nullptr;
   if (trace) view.turningRadius = trace->header.turning_radius;
   view.motion = motion ? &*motion : nullptr;
+  view.simulated = simulation ? &*simulation : nullptr;
   view.time = args.time;
   view.model = model ? &*model : nullptr;
   view.layers = layers;
@@ -290,6 +297,9 @@ void addRenderCommand(CLI::App& app, CommandRun& run) {
   step->excludes(phase);
   sub->add_option("--motion", args->motion,
                   "pivot-motion/1 file: draw HRP-2 and the box as the motion has them at --time");
+  sub->add_option("--simulation", args->simulation,
+                  "pivot-motion/1 file from pivot simulate --motion-out: the physics replay of "
+                  "--motion, drawn see-through over it with its measured ZMP");
   sub->add_option("--time", args->time,
                   "seconds: the frame of --motion, or the playback time of --plan (nominal "
                   "speeds: 0.1 m/s carrying, 0.25 m/s walking)");

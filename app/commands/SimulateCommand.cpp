@@ -4,6 +4,8 @@
 #include <memory>
 #include <optional>
 
+#include <unistd.h>
+
 #include "Command.h"
 #include "OptionChecks.h"
 #include "SceneLoading.h"
@@ -34,15 +36,16 @@ struct SimulateArgs {
   bool quiet = false;
 };
 
+// The planned motion's playback with the simulated robot and box see-through over it.
 int writeVideo(const SimulateArgs& args, const Scene& scene, const CollisionWorld& world,
-               const Motion& simulated, const RobotModel& model) {
+               const Motion& planned, const Motion& simulated, const RobotModel& model) {
   render::OffscreenView view;
   view.scene = &scene;
   view.world = &world;
-  view.motion = &simulated;
+  view.motion = &planned;
+  view.simulated = &simulated;
   view.model = &model;
   view.perspective = true;
-  view.caption = "simulated";
   try {
     const VideoResult r = recordVideo(view, nullptr, {args.fps, args.speed, 20.0, {}}, args.video);
     if (!r.status.ok()) {
@@ -113,7 +116,7 @@ int runSimulate(const SimulateArgs& args) {
   }
   std::cout << scene.name << ": " << simulationLine(result) << "\n";
   if (!args.video.empty())
-    if (const int code = writeVideo(args, scene, loaded->world, result.simulated, *model))
+    if (const int code = writeVideo(args, scene, loaded->world, motion, result.simulated, *model))
       return code;
   return result.ok ? kOk : kNotSolved;
 }
@@ -135,7 +138,8 @@ void addSimulateCommand(CLI::App& app, CommandRun& run) {
                   "play back)");
   PhysicsSettings& p = args->physics;
   sub->add_option("--video", args->video,
-                  "also write the simulated robot and box as a video (H.264 MP4 through ffmpeg)");
+                  "also write a video (H.264 MP4 through ffmpeg): the motion's playback with the "
+                  "simulated robot and box see-through over it");
   sub->add_option("--fps", args->fps, "video frames per second")
       ->check(CLI::Range(1, 120))
       ->capture_default_str();

@@ -18,6 +18,7 @@
 #include "render/Palette.h"
 #include "render/RoadmapGeometry.h"
 #include "scene/SceneJson.h"
+#include "simulate/SimulationReport.h"
 
 namespace pivot::app {
 namespace {
@@ -71,6 +72,7 @@ GuiApp::~GuiApp() {
   state_.job.cancel();
   state_.job.join();
   if (state_.motionJob.valid()) state_.motionJob.wait();
+  if (state_.simulationJob.valid()) state_.simulationJob.wait();
   if (state_.video) {
     *state_.video->stop = true;
     state_.video->result.wait();
@@ -80,7 +82,7 @@ GuiApp::~GuiApp() {
 
 bool GuiApp::animating() const {
   return state_.playing || state_.job.pending() || state_.motionJob.valid() ||
-         state_.video.has_value();
+         state_.simulationJob.valid() || state_.video.has_value();
 }
 
 bool GuiApp::open(const std::filesystem::path& file) {
@@ -99,6 +101,7 @@ bool GuiApp::open(const std::filesystem::path& file) {
     state_.planMessage.clear();
     state_.motion.reset();
     state_.motionMessage.clear();
+    dropSimulation();
     state_.events.clear();
     state_.cursor.reset();
     state_.selection = {};
@@ -227,6 +230,7 @@ void GuiApp::takePlannerResult() {
   // The motion was made from the plan this run replaces.
   state_.motion.reset();
   state_.motionMessage.clear();
+  dropSimulation();
   state_.events = std::move(r->events);
   state_.header = r->header;
   state_.cursor = std::make_unique<TraceCursor>(state_.events, state_.header.grasps);
@@ -277,6 +281,51 @@ void GuiApp::startMotion() {
                                     return r;
                                   }
                                 });
+}
+
+void GuiApp::startSimulation() {
+  const Motion* motion = currentMotion();
+  if (!motion || !robot_ || state_.simulationJob.valid()) return;
+  state_.simulationMessage.clear();  // the panel shows the progress meanwhile
+  state_.simulatedVersion = state_.motionVersion;
+  *state_.simulationPercent = 0;
+  PhysicsSettings physics;
+  physics.box_mass_kg = state_.scene.object_mass;
+  physics.box_friction = state_.scene.object_friction;
+  // The worker gets copies: the editor may change the scene.
+  state_.simulationJob =
+      std::async(std::launch::async, [scene = state_.scene, motion = *motion, model = *robot_,
+                                      physics, percent = state_.simulationPercent]() {
+        try {
+          return simulateMotion(model, scene, motion, physics, [&](double fraction) {
+            *percent = static_cast<int>(fraction * 100.0);
+          });
+        } catch (const std::exception& e) {
+          SimulationResult r;
+          r.failure = std::string("cannot simulate: ") + e.what();
+          return r;
+        }
+      });
+}
+
+void GuiApp::takeSimulationResult() {
+  if (!state_.simulationJob.valid() ||
+      state_.simulationJob.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+    return;
+  SimulationResult r = state_.simulationJob.get();
+  if (state_.simulatedVersion != state_.motionVersion) return;  // for a motion since replaced
+  if (r.samples.empty()) {
+    state_.simulationMessage = r.failure;
+    return;
+  }
+  state_.simulationMessage = "MuJoCo: " + simulationLine(r) + " (" + clockTime() + ")";
+  state_.simulation = std::move(r);
+}
+
+void GuiApp::dropSimulation() {
+  state_.simulation.reset();
+  state_.simulationMessage.clear();
+  ++state_.motionVersion;
 }
 
 void GuiApp::startVideo() {
@@ -336,6 +385,7 @@ void GuiApp::takeMotionResult() {
     return;
   MotionResult r = state_.motionJob.get();
   if (state_.motionPlanVersion != state_.planVersion) return;  // made for a plan since replaced
+  dropSimulation();
   if (!r.ok) {
     state_.motion.reset();
     state_.motionMessage = "cannot make the motion: " + r.message;
@@ -560,7 +610,7 @@ render::Status GuiApp::drawViewport() {
     f.roadmaps = &state_.cursor->state();
     f.turningRadius = state_.header.turning_radius;
   }
-  render::DrawList robotBody;
+  render::DrawList robotBody, simulatedBody;
   if (const Motion* m = currentMotion(); m && state_.mode == GuiMode::Playback) {
     // The whole-body motion's frame: HRP-2 as the IK made it, the box tilted.
     const MotionFrame& frame = frameAt(*m, state_.time);
@@ -574,6 +624,12 @@ render::Status GuiApp::drawViewport() {
       robotGeometry_->build(*m, frame, robotBody, &contacts);
       f.robot = &robotBody;
       f.robotContacts = std::find(contacts.begin(), contacts.end(), true) != contacts.end();
+      if (state_.simulation && state_.showSimulation) {
+        const Motion& sim = state_.simulation->simulated;
+        render::buildSimulatedBody(*robotGeometry_, state_.scene, sim, frameAt(sim, state_.time),
+                                   simulatedBody);
+        f.simulated = &simulatedBody;
+      }
     }
   } else if (state_.mode == GuiMode::Playback && showPlan) {
     f.time = state_.time;

@@ -27,6 +27,7 @@
 #include "render/TopCamera.h"
 #include "robot/RobotModel.h"
 #include "scene/Scene.h"
+#include "simulate/PhysicsReplay.h"
 #include "trace/TraceReplay.h"
 
 namespace pivot::app {
@@ -91,6 +92,16 @@ struct GuiState {
   std::uint64_t motionPlanVersion = 0;  ///< the plan it was made from
   std::future<MotionResult> motionJob;
   std::string motionMessage;
+
+  // The motion executed in MuJoCo (pivot simulate), on request on a worker thread; shown
+  // see-through over the planned robot while `showSimulation`.
+  std::optional<SimulationResult> simulation;
+  std::future<SimulationResult> simulationJob;
+  std::shared_ptr<std::atomic<int>> simulationPercent = std::make_shared<std::atomic<int>>(0);
+  std::string simulationMessage;
+  bool showSimulation = true;
+  std::uint64_t motionVersion = 0;     ///< changes with the motion
+  std::uint64_t simulatedVersion = 0;  ///< the motion the running simulation replays
 
   // A video of the playback, recorded on a worker thread into the screenshot folder.
   struct VideoJob {
@@ -180,6 +191,10 @@ class GuiApp {
   void takePlannerResult();
   void startPlanning();
   void startMotion();
+  void startSimulation();
+  void takeSimulationResult();
+  /// Forgets the simulation: its motion was replaced (a running one is let finish and ignored).
+  void dropSimulation();
   void takeMotionResult();
   void helpOverlay();
   void startVideo();

@@ -93,6 +93,7 @@ void GuiApp::buildUi(double dt) {
   state_.widgets.clear();
   takePlannerResult();
   takeMotionResult();
+  takeSimulationResult();
   takeVideoResult();
   if (state_.playing && state_.plan) {
     const double duration = playbackDuration();
@@ -609,6 +610,14 @@ void GuiApp::playbackPanel() {
     bool contacts = state_.layers.has(render::Layer::Contacts);
     if (ImGui::Checkbox("links touching in red", &contacts))
       state_.layers.set(render::Layer::Contacts, contacts);
+    // The motion executed with contacts (docs/simulation.md), drawn see-through over it.
+    if (state_.simulationJob.valid())
+      ImGui::Text("simulating in MuJoCo... %d %%", state_.simulationPercent->load());
+    else if (robot_ && button("Simulate in MuJoCo"))
+      startSimulation();
+    if (state_.simulation) ImGui::Checkbox("show the simulation", &state_.showSimulation);
+    if (!state_.simulationMessage.empty())
+      ImGui::TextWrapped("%s", state_.simulationMessage.c_str());
   }
   const PlanState ps = clock.at(state_.time);
   if (!motion && ps.segment >= 0) {

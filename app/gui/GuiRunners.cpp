@@ -282,6 +282,7 @@ int HeadlessRun::run() {
         break;
       case ScriptAction::Kind::WaitPlanner:
       case ScriptAction::Kind::WaitMotion:
+      case ScriptAction::Kind::WaitSimulation:
       case ScriptAction::Kind::WaitVideo: {
         const auto start = std::chrono::steady_clock::now();
         auto busy = [&] {
@@ -291,13 +292,16 @@ int HeadlessRun::run() {
               return st.job.running() || st.planMessage == "planning...";
             case ScriptAction::Kind::WaitMotion:
               return st.motionJob.valid();
+            case ScriptAction::Kind::WaitSimulation:
+              return st.simulationJob.valid();
             default:
               return st.video.has_value();
           }
         };
-        const char* what = a.kind == ScriptAction::Kind::WaitPlanner  ? "the planner"
-                           : a.kind == ScriptAction::Kind::WaitMotion ? "the motion"
-                                                                      : "the video";
+        const char* what = a.kind == ScriptAction::Kind::WaitPlanner      ? "the planner"
+                           : a.kind == ScriptAction::Kind::WaitMotion     ? "the motion"
+                           : a.kind == ScriptAction::Kind::WaitSimulation ? "the simulation"
+                                                                          : "the video";
         while (busy()) {
           if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
               a.value)
@@ -409,6 +413,17 @@ int HeadlessRun::expect(const ScriptAction& a) {
   if (auto v = r.find("video_message")) {
     if (s.videoMessage.find(v->string()) == std::string::npos)
       return fail(a, "the video line says \"" + s.videoMessage + "\"");
+  }
+  if (auto v = r.find("simulation_message")) {
+    const std::string text = v->string();
+    if (text.empty() ? !s.simulationMessage.empty()
+                     : s.simulationMessage.find(text) == std::string::npos)
+      return fail(a, "the simulation line says \"" + s.simulationMessage + "\"");
+  }
+  if (auto v = r.find("simulation_shown")) {
+    if (v->boolean() != (s.simulation.has_value() && s.showSimulation))
+      return fail(a, std::string("the simulation is ") +
+                         (s.simulation && s.showSimulation ? "shown" : "not shown"));
   }
   if (auto b = r.find("balance_chart")) {
     // The strip chart drawn around the playback time, with the CoM at the present at 0.

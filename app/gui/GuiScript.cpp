@@ -94,10 +94,12 @@ Script loadScript(const std::filesystem::path& file) {
       s.kind = ScriptAction::Kind::Wait;
       s.value = static_cast<double>(a.at("frames").integer());
       if (s.value < 0) a.at("frames").fail("must be >= 0");
-    } else if (kind == "wait_planner" || kind == "wait_motion" || kind == "wait_video") {
-      s.kind = kind == "wait_planner"  ? ScriptAction::Kind::WaitPlanner
-               : kind == "wait_motion" ? ScriptAction::Kind::WaitMotion
-                                       : ScriptAction::Kind::WaitVideo;
+    } else if (kind == "wait_planner" || kind == "wait_motion" || kind == "wait_video" ||
+               kind == "wait_simulation") {
+      s.kind = kind == "wait_planner"      ? ScriptAction::Kind::WaitPlanner
+               : kind == "wait_motion"     ? ScriptAction::Kind::WaitMotion
+               : kind == "wait_simulation" ? ScriptAction::Kind::WaitSimulation
+                                           : ScriptAction::Kind::WaitVideo;
       s.value = a.find("timeout_s") ? a.at("timeout_s").positive() : 120.0;
     } else if (kind == "snapshot") {
       s.kind = ScriptAction::Kind::Snapshot;
@@ -110,7 +112,7 @@ Script loadScript(const std::filesystem::path& file) {
     } else {
       a.at("do").fail("unknown action \"" + kind +
                       "\", expected open, press, drag, click, set, key, wait, wait_planner, "
-                      "wait_motion, wait_video, snapshot, save or expect");
+                      "wait_motion, wait_simulation, wait_video, snapshot, save or expect");
     }
     script.actions.push_back(std::move(s));
   }

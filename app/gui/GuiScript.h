@@ -24,6 +24,7 @@ struct ScriptAction {
     WaitPlanner,
     WaitMotion,
     WaitVideo,
+    WaitSimulation,
     Snapshot,
     Save,
     Expect

@@ -47,14 +47,15 @@ for scene in open_room one_passage two_passages unreachable; do
   contains "check $scene summary" "$out" "scene $scene"
 done
 
-# The demo plans, makes the motion and draws the contact sheet; it finds its scene from any
+# The demo plans, makes the motion, simulates it and draws the contact sheet; it finds its scene from any
 # working directory and writes into the folder it is given.
 (cd "$tmp" && "$pivot" demo --out demo >"$tmp/out" 2>"$tmp/err") || fail "demo from another directory: $(cat "$tmp/err")"
 out=$(cat "$tmp/out")
 contains "demo summary" "$out" "scene two_passages"
 contains "demo planned" "$out" "planned: "
 contains "demo motion" "$out" "motion: "
-for f in plan.json trace.json motion.json contact_sheet.png; do
+contains "demo physics" "$out" "physics: "
+for f in plan.json trace.json motion.json simulation.json contact_sheet.png; do
   [ -s "$tmp/demo/$f" ] || fail "demo did not write $f"
 done
 expect 0 "render a motion frame" -- "$pivot" render scenes/two_passages.json --plan "$tmp/demo/plan.json" --motion "$tmp/demo/motion.json" --time 96 --camera perspective --size 160x120 --out "$tmp/motion_frame.png"
@@ -233,6 +234,9 @@ else
   contains "failing report" "$(cat "$tmp/sim.json")" '"ok": false'
 fi
 expect 0 "render the simulated motion" -- "$pivot" render tests/data/corridor.json --motion "$tmp/sim.motion.json" --time 5 --size 160x120 --out "$tmp/sim.png"
+expect 0 "render the simulation over the motion" -- "$pivot" render tests/data/corridor.json --motion "$tmp/c1.json" --simulation "$tmp/sim.motion.json" --time 5 --camera perspective --size 160x120 --out "$tmp/ghost.png"
+expect 2 "render a simulation without its motion" -- "$pivot" render tests/data/corridor.json --simulation "$tmp/sim.motion.json" --time 5 --out "$tmp/x.png"
+contains "simulation needs motion message" "$err" "--simulation needs --motion"
 expect 1 "simulate with a grip too weak" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --grip 5 --quiet
 contains "weak grip loses the box" "$out" "the box"
 expect 2 "simulate a plan given as the motion" -- "$pivot" simulate tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/nosim.json"
