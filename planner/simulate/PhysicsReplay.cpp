@@ -170,7 +170,10 @@ class Replay {
   SimulationResult run(const std::function<void(double)>& progress);
 
  private:
-  void startGrasp(const MotionFrame& plan);
+  /// The hands' hold on the box at this frame of the plan: each palm's point on the box, fixed
+  /// when the grasp `begins`, and its orientation on the box, as the plan has it now (the plan
+  /// turns the palm on the face within a cone).
+  void holdAsPlanned(const MotionFrame& plan, bool begins);
   void driveJoints(const MotionFrame& from, const MotionFrame& to, double u, StepLoads& loads);
   void holdBox(StepLoads& loads);
   SoleContacts soleContacts() const;
@@ -200,7 +203,8 @@ class Replay {
   std::vector<Servo> servos_;
   std::array<Eigen::Vector3d, 8> corners_;
 
-  // The grasp: each hand's point and orientation on the box (box frame), set when it begins.
+  // The grasp: each hand's point on the box (box frame), set when it begins, and its
+  // orientation on the box, every frame.
   std::array<Eigen::Vector3d, 2> handOnBox_{};
   std::array<Eigen::Matrix3d, 2> handTurnOnBox_{};
   bool grasping_ = false;
@@ -280,11 +284,11 @@ Replay::Replay(const RobotModel& model, const Scene& scene, const Motion& motion
   result_.min_zmp_margin_m = std::numeric_limits<double>::infinity();
 }
 
-void Replay::startGrasp(const MotionFrame& plan) {
+void Replay::holdAsPlanned(const MotionFrame& plan, bool begins) {
   forwardKinematics(model_, plan.base, plan.q, plannedLinks_);
   for (int hand = 0; hand < 2; ++hand) {
     const Eigen::Isometry3d& h = plannedLinks_[static_cast<std::size_t>(handLinks_[hand])];
-    handOnBox_[hand] = plan.object.inverse() * h.translation();
+    if (begins) handOnBox_[hand] = plan.object.inverse() * h.translation();
     handTurnOnBox_[hand] = plan.object.linear().transpose() * h.linear();
   }
 }
@@ -538,7 +542,7 @@ SimulationResult Replay::run(const std::function<void(double)>& progress) {
   for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
     const MotionFrame& from = frames[i];
     const MotionFrame& to = frames[i + 1];
-    if (from.grasp && !grasping_) startGrasp(from);
+    if (from.grasp) holdAsPlanned(from, !grasping_);
     grasping_ = from.grasp;
 
     // The frame's physics steps; the sample's loads are the worst over them.

@@ -237,7 +237,7 @@ expect 0 "render the simulated motion" -- "$pivot" render tests/data/corridor.js
 expect 0 "render the simulation over the motion" -- "$pivot" render tests/data/corridor.json --motion "$tmp/c1.json" --simulation "$tmp/sim.motion.json" --time 5 --camera perspective --size 160x120 --out "$tmp/ghost.png"
 expect 2 "render a simulation without its motion" -- "$pivot" render tests/data/corridor.json --simulation "$tmp/sim.motion.json" --time 5 --out "$tmp/x.png"
 contains "simulation needs motion message" "$err" "--simulation needs --motion"
-expect 1 "simulate with a grip too weak" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --grip 5 --quiet
+expect 1 "simulate with a grip too weak" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --grip 5 --grip-torque 1 --quiet
 contains "weak grip loses the box" "$out" "the box"
 expect 2 "simulate a plan given as the motion" -- "$pivot" simulate tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/nosim.json"
 contains "simulate plan message" "$err" "corridor_plan.json"

@@ -102,7 +102,8 @@ TEST(Simulation, TooHeavyABoxIsLost) {
 TEST(Simulation, TooWeakAGripLosesTheBox) {
   const ShortPush& p = shortPush();
   PhysicsSettings settings = physicsOf(p.scene);
-  settings.grasp_max_force_n = 20.0;
+  settings.grasp_max_force_n = 5.0;
+  settings.grasp_max_torque_nm = 1.0;
   const SimulationResult r = simulateMotion(hrp2(), p.scene, p.motion, settings);
   EXPECT_FALSE(r.ok);
   EXPECT_GT(r.hand_saturated_fraction, 0.1);
