@@ -27,9 +27,9 @@ struct PhysicsSettings {
   double armature = 0.1;
 
   // The grasp model: while the motion says the hands hold the box, a spring-damper joins each
-  // hand's contact point to its point on the box and the hand's orientation to the one it had
-  // on the box when the grasp began, with equal and opposite forces and torques on both,
-  // bounded in magnitude (a grip that slips beyond them).
+  // hand's contact point to its point on the box when the grasp began, and the hand's
+  // orientation to the one the plan gives it on the box at that frame, with equal and opposite
+  // forces and torques on both, bounded in magnitude (a grip that slips beyond them).
   double grasp_stiffness = 5000.0;            ///< N / m
   double grasp_damping = 100.0;               ///< N s / m
   double grasp_max_force_n = 250.0;           ///< per hand
