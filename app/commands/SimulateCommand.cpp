@@ -97,6 +97,7 @@ int runSimulate(const SimulateArgs& args) {
     const bool tty = !args.quiet && isatty(fileno(stderr));
     result = simulateMotion(*model, scene, motion, physics, [&](double fraction) {
       if (tty) std::fprintf(stderr, "\rsimulating: %3.0f %%", fraction * 100.0);
+      return true;
     });
     if (tty) std::fprintf(stderr, "\r                    \r");
   } catch (const InputError& e) {

@@ -72,7 +72,10 @@ GuiApp::~GuiApp() {
   state_.job.cancel();
   state_.job.join();
   if (state_.motionJob.valid()) state_.motionJob.wait();
-  if (state_.simulationJob.valid()) state_.simulationJob.wait();
+  if (state_.simulationJob.valid()) {
+    *state_.simulationStop = true;
+    state_.simulationJob.wait();
+  }
   if (state_.video) {
     *state_.video->stop = true;
     state_.video->result.wait();
@@ -289,16 +292,18 @@ void GuiApp::startSimulation() {
   state_.simulationMessage.clear();  // the panel shows the progress meanwhile
   state_.simulatedVersion = state_.motionVersion;
   *state_.simulationPercent = 0;
+  *state_.simulationStop = false;
   PhysicsSettings physics;
   physics.box_mass_kg = state_.scene.object_mass;
   physics.box_friction = state_.scene.object_friction;
   // The worker gets copies: the editor may change the scene.
-  state_.simulationJob =
-      std::async(std::launch::async, [scene = state_.scene, motion = *motion, model = *robot_,
-                                      physics, percent = state_.simulationPercent]() {
+  state_.simulationJob = std::async(
+      std::launch::async, [scene = state_.scene, motion = *motion, model = *robot_, physics,
+                           percent = state_.simulationPercent, stop = state_.simulationStop]() {
         try {
           return simulateMotion(model, scene, motion, physics, [&](double fraction) {
             *percent = static_cast<int>(fraction * 100.0);
+            return !*stop;
           });
         } catch (const std::exception& e) {
           SimulationResult r;
@@ -314,6 +319,10 @@ void GuiApp::takeSimulationResult() {
     return;
   SimulationResult r = state_.simulationJob.get();
   if (state_.simulatedVersion != state_.motionVersion) return;  // for a motion since replaced
+  if (r.stopped) {
+    state_.simulationMessage = "simulation stopped (" + clockTime() + ")";
+    return;
+  }
   if (r.samples.empty()) {
     state_.simulationMessage = r.failure;
     return;

@@ -98,6 +98,7 @@ struct GuiState {
   std::optional<SimulationResult> simulation;
   std::future<SimulationResult> simulationJob;
   std::shared_ptr<std::atomic<int>> simulationPercent = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<bool>> simulationStop = std::make_shared<std::atomic<bool>>(false);
   std::string simulationMessage;
   bool showSimulation = true;
   std::uint64_t motionVersion = 0;     ///< changes with the motion

@@ -611,10 +611,13 @@ void GuiApp::playbackPanel() {
     if (ImGui::Checkbox("links touching in red", &contacts))
       state_.layers.set(render::Layer::Contacts, contacts);
     // The motion executed with contacts (docs/simulation.md), drawn see-through over it.
-    if (state_.simulationJob.valid())
+    if (state_.simulationJob.valid()) {
       ImGui::Text("simulating in MuJoCo... %d %%", state_.simulationPercent->load());
-    else if (robot_ && button("Simulate in MuJoCo"))
+      ImGui::SameLine();
+      if (button("Cancel simulation")) *state_.simulationStop = true;
+    } else if (robot_ && button("Simulate in MuJoCo")) {
       startSimulation();
+    }
     if (state_.simulation) ImGui::Checkbox("show the simulation", &state_.showSimulation);
     if (!state_.simulationMessage.empty())
       ImGui::TextWrapped("%s", state_.simulationMessage.c_str());

@@ -167,7 +167,7 @@ class Replay {
  public:
   Replay(const RobotModel& model, const Scene& scene, const Motion& motion,
          const PhysicsSettings& settings);
-  SimulationResult run(const std::function<void(double)>& progress);
+  SimulationResult run(const std::function<bool(double)>& progress);
 
  private:
   /// The hands' hold on the box at this frame of the plan: each palm's point on the box, fixed
@@ -535,7 +535,7 @@ void Replay::finish() {
   }
 }
 
-SimulationResult Replay::run(const std::function<void(double)>& progress) {
+SimulationResult Replay::run(const std::function<bool(double)>& progress) {
   const std::vector<MotionFrame>& frames = motion_.frames;
   const double h = m_->opt.timestep;
   const auto start = std::chrono::steady_clock::now();
@@ -572,8 +572,12 @@ SimulationResult Replay::run(const std::function<void(double)>& progress) {
       fail(s.t, why);
       break;
     }
-    if (progress && i % 500 == 0)
-      progress(static_cast<double>(i) / static_cast<double>(frames.size()));
+    if (progress && i % 100 == 0 &&
+        !progress(static_cast<double>(i) / static_cast<double>(frames.size()))) {
+      result_.stopped = true;
+      fail(to.t, "stopped");
+      break;
+    }
   }
   result_.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -595,7 +599,7 @@ void setMujocoMessageHandlers(void (*warning)(const char*), void (*error)(const 
 
 SimulationResult simulateMotion(const RobotModel& model, const Scene& scene, const Motion& motion,
                                 const PhysicsSettings& settings,
-                                const std::function<void(double)>& progress) {
+                                const std::function<bool(double)>& progress) {
   return Replay(model, scene, motion, settings).run(progress);
 }
 

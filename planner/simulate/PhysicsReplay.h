@@ -54,6 +54,8 @@ struct SimulationResult {
   /// empty when ok.
   std::string failure;
   double failure_t = -1.0;
+  /// The progress callback stopped the replay (the failure says when).
+  bool stopped = false;
 
   double duration_s = 0.0;   ///< the motion's
   double simulated_s = 0.0;  ///< how far the replay ran (to the end or to the failure)
@@ -96,11 +98,12 @@ struct SimulationResult {
 /// no welds, no external forces, no setting of the base or the box. The hands act on the box
 /// through the grasp model only while the frames say they hold it. Stops at the end, at a fall,
 /// when the box is lost, or when the physics diverges. `progress`, if given, receives the
-/// fraction replayed now and then. Throws InputError when the model does not fit the motion or
-/// MuJoCo refuses the model.
+/// fraction replayed now and then (every second of motion); returning false stops the replay
+/// there (`stopped`). Throws InputError when the model does not fit the motion or MuJoCo
+/// refuses the model.
 SimulationResult simulateMotion(const RobotModel& model, const Scene& scene, const Motion& motion,
                                 const PhysicsSettings& settings,
-                                const std::function<void(double)>& progress = {});
+                                const std::function<bool(double)>& progress = {});
 
 /// MuJoCo's version, "2.2.2".
 std::string mujocoVersion();

@@ -1,6 +1,7 @@
 // The physics replay (simulate/): the short push's motion run in MuJoCo stands and delivers the
 // box; a box too heavy for the robot or a grip too weak for the box fails, with the time and
-// cause; same input, same result; a motion that does not fit the robot is refused.
+// cause; same input, same result; the progress callback can stop it; a motion that does not fit
+// the robot is refused.
 #include <gtest/gtest.h>
 
 #include "TestFiles.h"
@@ -119,6 +120,22 @@ TEST(Simulation, SameInputGivesTheSameReplay) {
   const SimulationResult b = simulateMotion(hrp2(), p.scene, part, settings);
   EXPECT_EQ(motionToText(a.simulated), motionToText(b.simulated));
   EXPECT_EQ(a.failure, b.failure);
+}
+
+TEST(Simulation, ProgressCanStopTheReplay) {
+  const ShortPush& p = shortPush();
+  int calls = 0;
+  const SimulationResult r =
+      simulateMotion(hrp2(), p.scene, p.motion, physicsOf(p.scene), [&](double fraction) {
+        EXPECT_GE(fraction, 0.0);
+        EXPECT_LE(fraction, 1.0);
+        return ++calls < 3;  // stops at the third report
+      });
+  EXPECT_TRUE(r.stopped);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.failure.find("stopped"), std::string::npos) << r.failure;
+  EXPECT_EQ(r.samples.size(), 201u);  // reports every 100 frames: at 0, 100 and 200
+  EXPECT_LT(r.simulated_s, r.duration_s);
 }
 
 TEST(Simulation, RefusesAMotionOfAnotherRobot) {
