@@ -112,9 +112,7 @@ int runDemo(const DemoArgs& args) {
             << (out / "motion.json").string() << ")\n";
 
   // The motion in MuJoCo (docs/simulation.md).
-  PhysicsSettings physics;
-  physics.box_mass_kg = scene.object_mass;
-  physics.box_friction = scene.object_friction;
+  const PhysicsSettings physics = physicsFor(scene);
   SimulationResult simulation;
   try {
     simulation = simulateMotion(model, scene, motion.motion, physics);

@@ -293,9 +293,7 @@ void GuiApp::startSimulation() {
   state_.simulatedVersion = state_.motionVersion;
   *state_.simulationPercent = 0;
   *state_.simulationStop = false;
-  PhysicsSettings physics;
-  physics.box_mass_kg = state_.scene.object_mass;
-  physics.box_friction = state_.scene.object_friction;
+  const PhysicsSettings physics = physicsFor(state_.scene);
   // The worker gets copies: the editor may change the scene.
   state_.simulationJob = std::async(
       std::launch::async, [scene = state_.scene, motion = *motion, model = *robot_, physics,

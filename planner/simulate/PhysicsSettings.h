@@ -1,5 +1,7 @@
 #pragma once
 
+#include "scene/Scene.h"
+
 namespace pivot {
 
 /// What the physics replay assumes about the world and the robot's servos, and the tolerances
@@ -48,5 +50,14 @@ struct PhysicsSettings {
   /// The box is lost (the run stops) when it strays this far from its planned pose, m.
   double box_lost_m = 0.3;
 };
+
+/// The defaults, with the box's mass and floor friction from the scene (`object.mass`,
+/// `object.friction`).
+inline PhysicsSettings physicsFor(const Scene& scene) {
+  PhysicsSettings s;
+  s.box_mass_kg = scene.object_mass;
+  s.box_friction = scene.object_friction;
+  return s;
+}
 
 }  // namespace pivot

@@ -40,9 +40,7 @@ void runReplay(benchmark::State& state, const std::string& scenePath) {
     state.SkipWithError(motion.message.c_str());
     return;
   }
-  pivot::PhysicsSettings physics;
-  physics.box_mass_kg = scene.object_mass;
-  physics.box_friction = scene.object_friction;
+  const pivot::PhysicsSettings physics = pivot::physicsFor(scene);
   double wall = 0.0, simulated = 0.0;
   for (auto _ : state) {
     const pivot::SimulationResult r = pivot::simulateMotion(hrp2(), scene, motion.motion, physics);

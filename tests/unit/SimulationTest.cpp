@@ -46,17 +46,10 @@ const ShortPush& shortPush() {
   return push;
 }
 
-PhysicsSettings physicsOf(const Scene& scene) {
-  PhysicsSettings s;
-  s.box_mass_kg = scene.object_mass;
-  s.box_friction = scene.object_friction;
-  return s;
-}
-
 TEST(Simulation, ShortPushStandsAndDeliversTheBox) {
   const ShortPush& p = shortPush();
   ASSERT_FALSE(p.motion.frames.empty());
-  const PhysicsSettings settings = physicsOf(p.scene);
+  const PhysicsSettings settings = physicsFor(p.scene);
   const SimulationResult r = simulateMotion(hrp2(), p.scene, p.motion, settings);
   EXPECT_TRUE(r.ok) << r.failure;
   EXPECT_TRUE(r.failure.empty());
@@ -85,7 +78,7 @@ TEST(Simulation, ShortPushStandsAndDeliversTheBox) {
 
 TEST(Simulation, TooHeavyABoxIsLost) {
   const ShortPush& p = shortPush();
-  PhysicsSettings settings = physicsOf(p.scene);
+  PhysicsSettings settings = physicsFor(p.scene);
   settings.box_mass_kg = 100.0;  // the motion balances 10 kg
   const SimulationResult r = simulateMotion(hrp2(), p.scene, p.motion, settings);
   EXPECT_FALSE(r.ok);
@@ -102,7 +95,7 @@ TEST(Simulation, TooHeavyABoxIsLost) {
 
 TEST(Simulation, TooWeakAGripLosesTheBox) {
   const ShortPush& p = shortPush();
-  PhysicsSettings settings = physicsOf(p.scene);
+  PhysicsSettings settings = physicsFor(p.scene);
   settings.grasp_max_force_n = 5.0;
   settings.grasp_max_torque_nm = 1.0;
   const SimulationResult r = simulateMotion(hrp2(), p.scene, p.motion, settings);
@@ -115,7 +108,7 @@ TEST(Simulation, SameInputGivesTheSameReplay) {
   const ShortPush& p = shortPush();
   Motion part = p.motion;
   part.frames.resize(600);  // the walk, the grasp and the first pivots
-  const PhysicsSettings settings = physicsOf(p.scene);
+  const PhysicsSettings settings = physicsFor(p.scene);
   const SimulationResult a = simulateMotion(hrp2(), p.scene, part, settings);
   const SimulationResult b = simulateMotion(hrp2(), p.scene, part, settings);
   EXPECT_EQ(motionToText(a.simulated), motionToText(b.simulated));
@@ -126,7 +119,7 @@ TEST(Simulation, ProgressCanStopTheReplay) {
   const ShortPush& p = shortPush();
   int calls = 0;
   const SimulationResult r =
-      simulateMotion(hrp2(), p.scene, p.motion, physicsOf(p.scene), [&](double fraction) {
+      simulateMotion(hrp2(), p.scene, p.motion, physicsFor(p.scene), [&](double fraction) {
         EXPECT_GE(fraction, 0.0);
         EXPECT_LE(fraction, 1.0);
         return ++calls < 3;  // stops at the third report
@@ -142,10 +135,10 @@ TEST(Simulation, RefusesAMotionOfAnotherRobot) {
   const ShortPush& p = shortPush();
   Motion other = p.motion;
   other.joint_names.back() = "NOT_A_JOINT";
-  EXPECT_THROW(simulateMotion(hrp2(), p.scene, other, physicsOf(p.scene)), InputError);
+  EXPECT_THROW(simulateMotion(hrp2(), p.scene, other, physicsFor(p.scene)), InputError);
   Motion one = p.motion;
   one.frames.resize(1);
-  EXPECT_THROW(simulateMotion(hrp2(), p.scene, one, physicsOf(p.scene)), InputError);
+  EXPECT_THROW(simulateMotion(hrp2(), p.scene, one, physicsFor(p.scene)), InputError);
 }
 
 TEST(MujocoScene, DescribesRobotBoxFloorAndObstacles) {
