@@ -35,6 +35,7 @@ add_executable(pivot_unit_tests
   unit/ExportTest.cpp
   unit/BoxHoldTest.cpp
   unit/SimulationTest.cpp
+  unit/LimbTrackingTest.cpp
 )
 target_link_libraries(pivot_unit_tests PRIVATE pivot_planner pivot_simulate fcl GTest::gtest_main)
 target_compile_definitions(pivot_unit_tests PRIVATE

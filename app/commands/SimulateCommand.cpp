@@ -34,6 +34,7 @@ struct SimulateArgs {
   std::optional<double> box_mass;
   std::optional<double> box_friction;
   bool quiet = false;
+  bool open_loop = false;
 };
 
 // The planned motion's playback with the simulated robot and box see-through over it.
@@ -92,6 +93,7 @@ int runSimulate(const SimulateArgs& args) {
   PhysicsSettings physics = args.physics;
   physics.box_mass_kg = args.box_mass.value_or(scene.object_mass);
   physics.box_friction = args.box_friction.value_or(scene.object_friction);
+  physics.closed_loop = !args.open_loop;
   SimulationResult result;
   try {
     const bool tty = !args.quiet && isatty(fileno(stderr));
@@ -177,6 +179,9 @@ void addSimulateCommand(CLI::App& app, CommandRun& run) {
            {"--armature", &p.armature, 0, 100, "reflected rotor inertia of each joint, kg m^2"},
            {"--timestep", &p.timestep_s, 1e-5, 0.01, "physics step, s"}})
     sub->add_option(k.name, *k.value, k.help)->check(numberIn(k.lo, k.hi))->capture_default_str();
+  sub->add_flag("--open-loop", args->open_loop,
+                "no feedback: the joints track the motion as it is, and the hands move the box as "
+                "if it were where the plan says");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   sub->callback([&run, args] { run = [args] { return runSimulate(*args); }; });
 }

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include <mujoco/mujoco.h>
 
 #include "motion/FootstepPlanner.h"
 #include "robot/Kinematics.h"
 #include "scene/JsonReader.h"
+#include "simulate/LimbTracking.h"
 #include "simulate/MujocoScene.h"
 
 namespace pivot {
@@ -22,6 +24,13 @@ namespace {
 constexpr double kDegrees = 180.0 / M_PI;
 /// A sole touches the floor when the floor pushes it with more than this, N.
 constexpr double kContactForceN = 1.0;
+/// A sole tipped less than this stands flat, degrees; a root link tilted less than this is
+/// upright; a sole that carries this share of the robot's weight stands on the floor.
+constexpr double kFlatFootDeg = 5.0;
+/// The closed loop measures a sole's place only while it is tipped less than this, degrees.
+constexpr double kStillFootDeg = 1.0;
+constexpr double kUprightDeg = 10.0;
+constexpr double kStanceShare = 0.1;
 /// A box corner is on the floor within this height, m; the plan pivots about it when it moves
 /// less than this from one frame to the next, m.
 constexpr double kVertexOnFloorM = 0.002;
@@ -82,6 +91,20 @@ void setFreePose(mjtNum* qpos, const Eigen::Isometry3d& pose) {
   qpos[4] = q.x();
   qpos[5] = q.y();
   qpos[6] = q.z();
+}
+
+/// How far `real` is from `planned` over the floor: its position's offset and its heading's.
+Pose2 offsetOver(const Pose2& real, const Pose2& planned) {
+  return {real.x - planned.x, real.y - planned.y, wrapAngle(real.yaw - planned.yaw)};
+}
+
+/// `pose` moved by `offset` over the floor: shifted, and turned about its own vertical.
+Eigen::Isometry3d offsetBy(const Pose2& offset, const Eigen::Isometry3d& pose) {
+  Eigen::Isometry3d t = pose;
+  t.translation() += Eigen::Vector3d(offset.x, offset.y, 0.0);
+  t.linear() =
+      Eigen::AngleAxisd(offset.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose.linear();
+  return t;
 }
 
 double angleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
@@ -174,8 +197,15 @@ class Replay {
   /// when the grasp `begins`, and its orientation on the box, as the plan has it now (the plan
   /// turns the palm on the face within a cone).
   void holdAsPlanned(const MotionFrame& plan, bool begins);
+  /// Closed loop: the joints' corrections at frame i + 1, from the stance at frame i.
+  void correct(std::size_t i);
+  /// Closed loop: how far each sole (and the body, their mean) stands from the plan at frame i;
+  /// a swinging sole lands nearer its planned place.
+  void trackStance(std::size_t i);
   void driveJoints(const MotionFrame& from, const MotionFrame& to, double u, StepLoads& loads);
-  void holdBox(StepLoads& loads);
+  /// The grasp's forces on the hands and the box; `hold` in [0, 1] scales them while the hands
+  /// let go.
+  void holdBox(StepLoads& loads, double hold);
   SoleContacts soleContacts() const;
   SimulationSample measure(const MotionFrame& from, const MotionFrame& to, const StepLoads& loads,
                            Support& touching);
@@ -199,7 +229,7 @@ class Replay {
 
   // MuJoCo's numbering of what the replay reads and drives.
   int rootBody_ = -1, boxBody_ = -1, floorGeom_ = -1;
-  std::array<int, 2> handLinks_{}, soleBodies_{}, soleFootBodies_{}, handBodies_{};
+  std::array<int, 2> handLinks_{}, soleLinks_{}, soleBodies_{}, soleFootBodies_{}, handBodies_{};
   std::vector<Servo> servos_;
   std::array<Eigen::Vector3d, 8> corners_;
 
@@ -208,7 +238,18 @@ class Replay {
   std::array<Eigen::Vector3d, 2> handOnBox_{};
   std::array<Eigen::Matrix3d, 2> handTurnOnBox_{};
   bool grasping_ = false;
+  double letGo_ = 0.0;   // s left of the hands' letting go
+  double weight_ = 0.0;  // the robot's, N
   std::vector<Eigen::Isometry3d> plannedLinks_;
+  // Closed loop: the legs' reach; each sole's offset over the floor from where the plan puts it
+  // (and, while it swings, its offset when it was lifted and when it lands) and the body's,
+  // their mean; the joints' corrections at the start and the end of the frame being simulated.
+  std::optional<LimbTracking> legs_;
+  std::vector<std::optional<Eigen::Isometry3d>> soleTargets_;
+  std::array<Pose2, 2> footDrift_{}, liftDrift_{}, landDrift_{};
+  std::array<std::size_t, 2> swingStart_{0, 0}, swingEnd_{0, 0};
+  Pose2 bodyDrift_{};
+  Eigen::VectorXd correctionFrom_, correctionTo_;
   // Foot slip: where each planned support sole was when its stance began.
   std::array<Eigen::Vector2d, 2> stanceStart_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   std::array<bool, 2> inStance_{false, false};
@@ -229,7 +270,7 @@ Replay::Replay(const RobotModel& model, const Scene& scene, const Motion& motion
     throw InputError("the robot model's joints are not the motion's joint_names");
   const std::array<std::string, 2> soleNames{motion.links.left_sole, motion.links.right_sole};
   const std::array<std::string, 2> handNames{motion.links.left_hand, motion.links.right_hand};
-  std::array<int, 2> soleLinks{};
+  std::array<int, 2>& soleLinks = soleLinks_;
   for (int i = 0; i < 2; ++i) {
     soleLinks[i] = model.linkIndex(soleNames[i]);
     handLinks_[i] = model.linkIndex(handNames[i]);
@@ -268,6 +309,13 @@ Replay::Replay(const RobotModel& model, const Scene& scene, const Motion& motion
                        joint.name});
   }
 
+  weight_ = model.totalMass() * 9.81;
+  correctionFrom_ = correctionTo_ = Eigen::VectorXd::Zero(model.dof());
+  if (settings.closed_loop) {
+    legs_.emplace(model, std::vector<int>{soleLinks[0], soleLinks[1]});
+    soleTargets_.resize(2);
+  }
+
   // At rest in the first frame.
   const MotionFrame& first = motion.frames.front();
   setFreePose(d_->qpos + m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "root")], first.base);
@@ -293,11 +341,72 @@ void Replay::holdAsPlanned(const MotionFrame& plan, bool begins) {
   }
 }
 
+void Replay::trackStance(std::size_t i) {
+  const MotionFrame& now = motion_.frames[i];
+  forwardKinematics(model_, now.base, now.q, plannedLinks_);
+  for (int f = 0; f < 2; ++f) {
+    const std::size_t k = static_cast<std::size_t>(f);
+    if (plannedSupport(now.support, f)) {
+      // Where the sole really stands against where the plan put it; a sole that rocks onto an
+      // edge has not moved over the floor, so only a flat one is measured.
+      const Eigen::Isometry3d sole = bodyPose(d_.get(), soleBodies_[f]);
+      if (std::acos(std::clamp(sole.linear()(2, 2), -1.0, 1.0)) * kDegrees < kStillFootDeg) {
+        const Pose2 planned = floorPose(plannedLinks_[static_cast<std::size_t>(soleLinks_[f])]);
+        footDrift_[k] = offsetOver(floorPose(sole), planned);
+      }
+      swingEnd_[k] = 0;
+      continue;
+    }
+    if (swingEnd_[k] <= i) {
+      // Lifted: this step takes back up to max_step_correction_m (and _rad) of the drift.
+      swingStart_[k] = i;
+      swingEnd_[k] = i + 1;
+      while (swingEnd_[k] + 1 < motion_.frames.size() &&
+             !plannedSupport(motion_.frames[swingEnd_[k]].support, f))
+        ++swingEnd_[k];
+      liftDrift_[k] = footDrift_[k];
+      const double far = std::hypot(liftDrift_[k].x, liftDrift_[k].y);
+      const double taken = far > 0.0 ? std::min(1.0, settings_.max_step_correction_m / far) : 1.0;
+      const double turned =
+          std::abs(liftDrift_[k].yaw) > 0.0
+              ? std::min(1.0, settings_.max_step_correction_rad / std::abs(liftDrift_[k].yaw))
+              : 1.0;
+      landDrift_[k] = {liftDrift_[k].x * (1.0 - taken), liftDrift_[k].y * (1.0 - taken),
+                       liftDrift_[k].yaw * (1.0 - turned)};
+    }
+    const double u = smoothStep(static_cast<double>(i - swingStart_[k]) /
+                                static_cast<double>(swingEnd_[k] - swingStart_[k]));
+    const Pose2& a = liftDrift_[k];
+    const Pose2& b = landDrift_[k];
+    footDrift_[k] = {a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.yaw + u * (b.yaw - a.yaw)};
+  }
+  bodyDrift_ = {(footDrift_[0].x + footDrift_[1].x) / 2.0,
+                (footDrift_[0].y + footDrift_[1].y) / 2.0,
+                (footDrift_[0].yaw + footDrift_[1].yaw) / 2.0};
+}
+
+void Replay::correct(std::size_t i) {
+  const MotionFrame& to = motion_.frames[i + 1];
+  correctionFrom_ = correctionTo_;
+  trackStance(i);
+  // The legs reach from the plan's body carried along with the stance: each sole where the
+  // stance puts it, a swinging one landing nearer its planned place. The rest of the body (the
+  // hands with the box) moves with the stance as planned.
+  forwardKinematics(model_, to.base, to.q, plannedLinks_);
+  for (std::size_t f = 0; f < 2; ++f)
+    soleTargets_[f] =
+        offsetBy(footDrift_[f], plannedLinks_[static_cast<std::size_t>(soleLinks_[f])]);
+  Eigen::VectorXd q = to.q;
+  legs_->reach(offsetBy(bodyDrift_, to.base), soleTargets_, q);
+  correctionTo_ = q - to.q;
+}
+
 void Replay::driveJoints(const MotionFrame& from, const MotionFrame& to, double u,
                          StepLoads& loads) {
   const double span = std::max(to.t - from.t, 1e-9);
   for (const Servo& s : servos_) {
-    const double q0 = from.q[s.qIndex], q1 = to.q[s.qIndex];
+    const double q0 = from.q[s.qIndex] + correctionFrom_[s.qIndex];
+    const double q1 = to.q[s.qIndex] + correctionTo_[s.qIndex];
     const double reference = q0 + u * (q1 - q0);
     const double rate = (q1 - q0) / span;
     // The whole law is the motor's, so the effort limit bounds its damping too.
@@ -315,7 +424,7 @@ void Replay::driveJoints(const MotionFrame& from, const MotionFrame& to, double 
   }
 }
 
-void Replay::holdBox(StepLoads& loads) {
+void Replay::holdBox(StepLoads& loads, double hold) {
   const mjModel* m = m_.get();
   mjData* d = d_.get();
   const Eigen::Isometry3d box = bodyPose(d, boxBody_);
@@ -334,6 +443,7 @@ void Replay::holdBox(StepLoads& loads) {
     const double asked = force.norm();
     loads.hand_force[hand] = std::max(loads.hand_force[hand], asked);
     if (asked > settings_.grasp_max_force_n) force *= settings_.grasp_max_force_n / asked;
+    force *= hold;
     // The turn that brings the box's frame to where the hand holds it.
     const Eigen::AngleAxisd error(onHand.linear() *
                                   (box.linear() * handTurnOnBox_[hand]).transpose());
@@ -345,6 +455,7 @@ void Replay::holdBox(StepLoads& loads) {
     const double twist = torque.norm();
     loads.hand_torque[hand] = std::max(loads.hand_torque[hand], twist);
     if (twist > settings_.grasp_max_torque_nm) torque *= settings_.grasp_max_torque_nm / twist;
+    torque *= hold;
     // Equal and opposite on box and hand.
     const Eigen::Vector3d pull = -force, untwist = -torque;
     mj_applyFT(m, d, force.data(), torque.data(), onBox.data(), boxBody_, d->qfrc_applied);
@@ -414,12 +525,23 @@ SimulationSample Replay::measure(const MotionFrame& from, const MotionFrame& to,
     s.zmp_margin_m = polygonMargin(supportPolygon(stance, left, right, {}), s.zmp);
   }
 
+  forwardKinematics(model_, to.base, to.q, plannedLinks_);
   for (int f = 0; f < 2; ++f) {
     if (!plannedSupport(to.support, f)) {
       inStance_[f] = false;
       continue;
     }
     s.foot_tilt_deg[f] = std::acos(std::clamp(soles[f].linear()(2, 2), -1.0, 1.0)) * kDegrees;
+    // The stance's drift from the plan, over the soles that stand flat on the floor and carry
+    // the upright robot.
+    if (s.tilt_deg < kUprightDeg && s.foot_tilt_deg[f] < kFlatFootDeg &&
+        c.per_foot[f] > kStanceShare * weight_) {
+      const Pose2 d = offsetOver(floorPose(soles[f]),
+                                 floorPose(plannedLinks_[static_cast<std::size_t>(soleLinks_[f])]));
+      result_.max_stance_drift_m = std::max(result_.max_stance_drift_m, std::hypot(d.x, d.y));
+      result_.max_stance_turn_deg =
+          std::max(result_.max_stance_turn_deg, std::abs(d.yaw) * kDegrees);
+    }
     const Pose2& sole = f == 0 ? stance.left : stance.right;
     const Eigen::Vector2d xy(sole.x, sole.y);
     if (!inStance_[f]) {
@@ -543,7 +665,10 @@ SimulationResult Replay::run(const std::function<bool(double)>& progress) {
     const MotionFrame& from = frames[i];
     const MotionFrame& to = frames[i + 1];
     if (from.grasp) holdAsPlanned(from, !grasping_);
+    // Hands that let go open over grasp_release_s, not at once.
+    if (grasping_ && !from.grasp) letGo_ = settings_.grasp_release_s;
     grasping_ = from.grasp;
+    if (legs_) correct(i);
 
     // The frame's physics steps; the sample's loads are the worst over them.
     const double span = to.t - from.t;
@@ -552,7 +677,12 @@ SimulationResult Replay::run(const std::function<bool(double)>& progress) {
     for (int step = 0; step < steps; ++step) {
       mju_zero(d_->qfrc_applied, m_->nv);
       driveJoints(from, to, static_cast<double>(step) / steps, loads);
-      if (grasping_) holdBox(loads);
+      if (grasping_) {
+        holdBox(loads, 1.0);
+      } else if (letGo_ > 0.0) {
+        holdBox(loads, letGo_ / settings_.grasp_release_s);
+        letGo_ -= h;
+      }
       mj_step(m_.get(), d_.get());
       if (d_->warning[mjWARN_BADQACC].number > 0 || d_->warning[mjWARN_BADQPOS].number > 0 ||
           d_->warning[mjWARN_BADQVEL].number > 0) {

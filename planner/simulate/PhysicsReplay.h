@@ -73,6 +73,10 @@ struct SimulationResult {
   double max_foot_slip_m = 0.0;
   double max_foot_tilt_deg = 0.0;
   double max_vertex_slip_m = 0.0;
+  /// How far the soles that stand are from where the plan puts them, over the floor: the
+  /// robot's drift from its plan, m and degrees.
+  double max_stance_drift_m = 0.0;
+  double max_stance_turn_deg = 0.0;
   double min_zmp_margin_m = 0.0;
   /// Fraction of the frames with a ZMP whose ZMP is outside the support polygon.
   double zmp_outside_fraction = 0.0;
@@ -94,8 +98,9 @@ struct SimulationResult {
 };
 
 /// Replays `motion` in MuJoCo: the robot starts in the motion's first frame (the box in its
-/// planned pose), its joints track the frames through the servos, and nothing else moves it:
-/// no welds, no external forces, no setting of the base or the box. The hands act on the box
+/// planned pose), its joints track the frames through the servos (with the settings' feedback
+/// on top when closed_loop), and nothing else moves it: no welds, no external forces, no
+/// setting of the base or the box. The hands act on the box
 /// through the grasp model only while the frames say they hold it. Stops at the end, at a fall,
 /// when the box is lost, or when the physics diverges. `progress`, if given, receives the
 /// fraction replayed now and then (every second of motion); returning false stops the replay

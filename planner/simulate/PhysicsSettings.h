@@ -38,6 +38,20 @@ struct PhysicsSettings {
   double grasp_rotational_stiffness = 500.0;  ///< N m / rad
   double grasp_rotational_damping = 5.0;      ///< N m s / rad
   double grasp_max_torque_nm = 10.0;          ///< per hand
+  /// When the motion lets go, the hold weakens to nothing over this time, s: a hand opens, and
+  /// a loaded spring let go at once would kick robot and box.
+  double grasp_release_s = 0.3;
+
+  // Feedback on top of the motion's joint trajectories (docs/simulation.md, "Closing the
+  // loop"): the plan is carried along with the soles as they really stand on the floor, and
+  // each step lands its foot back towards where the plan has it. Off: the joints track the
+  // motion as it is (open loop), and the robot drifts with every slip of its feet.
+  bool closed_loop = true;
+  /// Each step puts its foot back towards where the plan has it by up to this much of the
+  /// stance's drift over the floor (m, rad): the robot's feet slip and turn a little with
+  /// every pivot, and open loop the whole plan drifts with them.
+  double max_step_correction_m = 0.03;
+  double max_step_correction_rad = 0.05;
 
   // Tolerances of the verdict.
   /// The root link tilts at most this far from upright, degrees.

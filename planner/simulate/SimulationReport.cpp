@@ -41,6 +41,10 @@ Json simulationReportJson(const SimulationResult& result, const PhysicsSettings&
                      {"grasp_rotational_stiffness", settings.grasp_rotational_stiffness},
                      {"grasp_rotational_damping", settings.grasp_rotational_damping},
                      {"grasp_max_torque_nm", settings.grasp_max_torque_nm},
+                     {"grasp_release_s", settings.grasp_release_s},
+                     {"closed_loop", settings.closed_loop},
+                     {"max_step_correction_m", settings.max_step_correction_m},
+                     {"max_step_correction_rad", settings.max_step_correction_rad},
                      {"max_tilt_deg", settings.max_tilt_deg},
                      {"max_base_drop_m", settings.max_base_drop_m},
                      {"goal_position_tol_m", settings.goal_position_tol_m},
@@ -58,6 +62,8 @@ Json simulationReportJson(const SimulationResult& result, const PhysicsSettings&
                     {"max_foot_slip_m", r6(result.max_foot_slip_m)},
                     {"max_foot_tilt_deg", r6(result.max_foot_tilt_deg)},
                     {"max_vertex_slip_m", r6(result.max_vertex_slip_m)},
+                    {"max_stance_drift_m", r6(result.max_stance_drift_m)},
+                    {"max_stance_turn_deg", r6(result.max_stance_turn_deg)},
                     {"min_zmp_margin_m", r6(result.min_zmp_margin_m)},
                     {"zmp_outside_fraction", r6(result.zmp_outside_fraction)},
                     {"max_hand_force_n", r6(result.max_hand_force_n)},
@@ -109,21 +115,21 @@ Json simulationReportJson(const SimulationResult& result, const PhysicsSettings&
 }
 
 std::string simulationLine(const SimulationResult& r) {
-  char buf[512];
+  char buf[640];
   const double factor = r.wall_time_s > 0 ? r.simulated_s / r.wall_time_s : 0.0;
   std::snprintf(
       buf, sizeof buf,
       "%s%s%.1f of %.1f s simulated; tilt at most %.1f deg; box %.1f cm and %.1f deg "
       "from its plan at the end (at most %.1f cm, %.1f deg); feet slip %.1f cm and tip "
-      "%.1f deg; pivot "
+      "%.1f deg; stance off its plan by at most %.1f cm and %.1f deg; pivot "
       "vertex slips %.1f cm; ZMP outside the soles %.1f %% of the time; hands at most "
       "%.0f N; joints at most %.0f %% of their effort limit (%s); %.1fx real time",
       r.ok ? "upright, box at its goal: " : "FAILED: ", r.ok ? "" : (r.failure + "; ").c_str(),
       r.simulated_s, r.duration_s, r.max_tilt_deg, r.final_box_position_error_m * 100,
       r.final_box_angle_error_deg, r.max_box_position_error_m * 100, r.max_box_angle_error_deg,
-      r.max_foot_slip_m * 100, r.max_foot_tilt_deg, r.max_vertex_slip_m * 100,
-      r.zmp_outside_fraction * 100, r.max_hand_force_n, r.max_torque_ratio * 100,
-      r.max_torque_joint.c_str(), factor);
+      r.max_foot_slip_m * 100, r.max_foot_tilt_deg, r.max_stance_drift_m * 100,
+      r.max_stance_turn_deg, r.max_vertex_slip_m * 100, r.zmp_outside_fraction * 100,
+      r.max_hand_force_n, r.max_torque_ratio * 100, r.max_torque_joint.c_str(), factor);
   return buf;
 }
 

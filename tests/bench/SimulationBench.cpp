@@ -26,8 +26,8 @@ const pivot::RobotModel& hrp2() {
 }
 
 /// Plans `scene` with seed 1 and makes its motion (not timed), then replays it once per
-/// iteration.
-void runReplay(benchmark::State& state, const std::string& scenePath) {
+/// iteration, closed loop (the default) or open loop.
+void runReplay(benchmark::State& state, const std::string& scenePath, bool closedLoop = true) {
   const pivot::Scene scene = pivot::loadScene(source(scenePath));
   pivot::RegraspSettings settings;
   settings.seed = 1;
@@ -40,7 +40,8 @@ void runReplay(benchmark::State& state, const std::string& scenePath) {
     state.SkipWithError(motion.message.c_str());
     return;
   }
-  const pivot::PhysicsSettings physics = pivot::physicsFor(scene);
+  pivot::PhysicsSettings physics = pivot::physicsFor(scene);
+  physics.closed_loop = closedLoop;
   double wall = 0.0, simulated = 0.0;
   for (auto _ : state) {
     const pivot::SimulationResult r = pivot::simulateMotion(hrp2(), scene, motion.motion, physics);
@@ -57,12 +58,18 @@ void BM_SimulateShortPush(benchmark::State& state) {
   runReplay(state, "tests/data/short_push.json");
 }
 
+/// The same open loop: what the feedback costs.
+void BM_SimulateShortPushOpenLoop(benchmark::State& state) {
+  runReplay(state, "tests/data/short_push.json", false);
+}
+
 /// one_passage: replayed until it fails (the report says when).
 void BM_SimulateOnePassage(benchmark::State& state) {
   runReplay(state, "scenes/one_passage.json");
 }
 
 BENCHMARK(BM_SimulateShortPush)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_SimulateShortPushOpenLoop)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_SimulateOnePassage)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -233,12 +233,17 @@ else
   contains "failing line" "$out" "FAILED: t = "
   contains "failing report" "$(cat "$tmp/sim.json")" '"ok": false'
 fi
+contains "closed loop by default" "$(cat "$tmp/sim.json")" '"closed_loop": true'
+expect_any "simulate open loop" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --open-loop --out "$tmp/sim_open.json" --quiet
+contains "open loop report" "$(cat "$tmp/sim_open.json")" '"closed_loop": false'
 expect 0 "render the simulated motion" -- "$pivot" render tests/data/corridor.json --motion "$tmp/sim.motion.json" --time 5 --size 160x120 --out "$tmp/sim.png"
 expect 0 "render the simulation over the motion" -- "$pivot" render tests/data/corridor.json --motion "$tmp/c1.json" --simulation "$tmp/sim.motion.json" --time 5 --camera perspective --size 160x120 --out "$tmp/ghost.png"
 expect 2 "render a simulation without its motion" -- "$pivot" render tests/data/corridor.json --simulation "$tmp/sim.motion.json" --time 5 --out "$tmp/x.png"
 contains "simulation needs motion message" "$err" "--simulation needs --motion"
 expect 1 "simulate with a grip too weak" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --grip 5 --grip-torque 1 --quiet
-contains "weak grip loses the box" "$out" "the box"
+contains "weak grip fails" "$out" "FAILED: t = "
+expect 1 "simulate open loop with a grip too weak" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --grip 5 --grip-torque 1 --open-loop --quiet
+contains "weak grip loses the box" "$out" "the box is lost"
 expect 2 "simulate a plan given as the motion" -- "$pivot" simulate tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/nosim.json"
 contains "simulate plan message" "$err" "corridor_plan.json"
 [ ! -e "$tmp/nosim.json" ] || fail "a refused simulation wrote a report"

@@ -1,7 +1,7 @@
 // The physics replay (simulate/): the short push's motion run in MuJoCo stands and delivers the
-// box; a box too heavy for the robot or a grip too weak for the box fails, with the time and
-// cause; same input, same result; the progress callback can stop it; a motion that does not fit
-// the robot is refused.
+// box; closed loop the corridor's robot stays on its planned stance, open loop it drifts; a box too
+// heavy for the robot or a grip too weak for the box fails, with the time and cause; same input,
+// same result; the progress callback can stop it; a motion that does not fit the robot is refused.
 #include <gtest/gtest.h>
 
 #include "TestFiles.h"
@@ -74,6 +74,33 @@ TEST(Simulation, ShortPushStandsAndDeliversTheBox) {
   EXPECT_EQ(report["ok"], true);
   EXPECT_EQ(report["samples"]["t"].size(), r.samples.size());
   EXPECT_NE(simulationLine(r).find("upright, box at its goal"), std::string::npos);
+}
+
+TEST(Simulation, ClosedLoopKeepsTheStanceOnItsPlan) {
+  // The corridor's transfer: 64.5 s, 44 pivots and 40 steps.
+  const Scene scene = loadScene(test::testData("corridor.json"));
+  RegraspSettings planning;
+  planning.seed = 1;
+  RegraspPlanner planner(scene, planning);
+  const Plan plan = runPlanning(planner, scene, planning).plan;
+  const CollisionWorld world(scene);
+  const MotionResult motion = generateMotion(scene, plan, hrp2(), world);
+  ASSERT_TRUE(motion.ok) << motion.message;
+  PhysicsSettings settings = physicsFor(scene);
+  ASSERT_TRUE(settings.closed_loop);
+  const SimulationResult closed = simulateMotion(hrp2(), scene, motion.motion, settings);
+  settings.closed_loop = false;
+  const SimulationResult open = simulateMotion(hrp2(), scene, motion.motion, settings);
+  EXPECT_TRUE(closed.ok) << closed.failure;
+  EXPECT_TRUE(open.ok) << open.failure;
+  // Open loop the soles slip and turn with the pivots and the whole plan drifts with them
+  // (2.0 cm and 1.2 degrees); closed loop each step puts its foot back.
+  EXPECT_GT(open.max_stance_drift_m, 0.01);
+  EXPECT_LT(closed.max_stance_drift_m, open.max_stance_drift_m / 3.0);
+  EXPECT_LT(closed.max_stance_turn_deg, open.max_stance_turn_deg / 3.0);
+  EXPECT_EQ(simulationReportJson(closed, physicsFor(scene), "s", "m")["settings"]["closed_loop"],
+            true);
+  EXPECT_EQ(simulationReportJson(open, settings, "s", "m")["settings"]["closed_loop"], false);
 }
 
 TEST(Simulation, TooHeavyABoxIsLost) {
