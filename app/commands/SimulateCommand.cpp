@@ -180,8 +180,9 @@ void addSimulateCommand(CLI::App& app, CommandRun& run) {
            {"--timestep", &p.timestep_s, 1e-5, 0.01, "physics step, s"}})
     sub->add_option(k.name, *k.value, k.help)->check(numberIn(k.lo, k.hi))->capture_default_str();
   sub->add_flag("--open-loop", args->open_loop,
-                "no feedback: the joints track the motion as it is, and the hands move the box as "
-                "if it were where the plan says");
+                "no feedback: the joints track the motion as it is, and the robot drifts with its "
+                "feet (by default the plan moves with the soles as they stand and each step "
+                "lands its foot back towards its planned place)");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   sub->callback([&run, args] { run = [args] { return runSimulate(*args); }; });
 }
