@@ -128,7 +128,15 @@ bool GuiApp::save(const std::filesystem::path& file) {
     return false;
   }
   try {
-    saveScene(state_.scene, target);
+    // Saved elsewhere, the scene's relative file names must still find their files.
+    Scene moved = state_.scene;
+    moveScene(moved, target);
+    saveScene(moved, target);
+    state_.scene.robot.model = moved.robot.model;
+    for (std::size_t i = 0; i < moved.obstacles.size(); ++i)
+      if (const auto* m = std::get_if<MeshObstacle>(&moved.obstacles[i].shape))
+        std::get<MeshObstacle>(state_.scene.obstacles[i].shape).file = m->file;
+    state_.scene.source = moved.source;
     state_.path = target;
     showInSaveAs(state_, target);
     state_.dirty = false;

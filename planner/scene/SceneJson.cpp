@@ -120,6 +120,29 @@ std::optional<std::filesystem::path> resolveScenePath(const Scene& scene, const 
   return findBeside(scene.source, file);
 }
 
+void moveScene(Scene& scene, const std::filesystem::path& file) {
+  std::error_code ec;
+  auto rebase = [&](std::string& name) {
+    if (name.empty() || std::filesystem::path(name).is_absolute()) return;
+    const auto now = findBeside(scene.source, name);
+    if (!now) return;
+    // Beside the new file or above it only: the working directory is not where the file is.
+    std::optional<std::filesystem::path> then;
+    std::filesystem::path dir = std::filesystem::absolute(file, ec).parent_path();
+    while (!dir.empty() && !then) {
+      if (std::filesystem::is_regular_file(dir / name, ec)) then = dir / name;
+      if (dir == dir.root_path()) break;
+      dir = dir.parent_path();
+    }
+    if (then && std::filesystem::equivalent(*then, *now, ec)) return;
+    name = std::filesystem::absolute(*now, ec).lexically_normal().string();
+  };
+  rebase(scene.robot.model);
+  for (Obstacle& o : scene.obstacles)
+    if (auto* m = std::get_if<MeshObstacle>(&o.shape)) rebase(m->file);
+  scene.source = file;
+}
+
 void recomputeFaceGrasps(Scene& scene) {
   if (scene.grasps_are_faces)
     scene.grasps = faceGrasps(scene.object_sx, scene.object_sy, scene.robot);

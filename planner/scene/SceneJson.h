@@ -29,6 +29,13 @@ std::optional<std::filesystem::path> resolveScenePath(const Scene& scene, const 
 std::optional<std::filesystem::path> findBeside(const std::filesystem::path& source,
                                                 const std::string& file);
 
+/// Makes the scene's file names (robot.model, mesh obstacles' files) name the same files from
+/// `file` as they do from the scene's own file, before it is saved there: a relative name that
+/// finds the same file beside `file` or in a folder above it stays as it is; one that would not
+/// becomes the absolute path of the file it names. Names that find nothing stay. Sets
+/// scene.source to `file`.
+void moveScene(Scene& scene, const std::filesystem::path& file);
+
 /// Recomputes the face grasps after the object size or the robot footprint changed.
 void recomputeFaceGrasps(Scene& scene);
 

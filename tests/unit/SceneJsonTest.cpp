@@ -77,6 +77,51 @@ TEST(SceneJson, ExplicitGraspListIsKept) {
   EXPECT_EQ(again.grasps[0], scene.grasps[0]);
 }
 
+TEST(SceneJson, AMovedSceneStillFindsItsFiles) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "project/assets");
+  std::filesystem::create_directories(dir.path() / "project/scenes/copies");
+  std::filesystem::create_directories(dir.path() / "elsewhere");
+  dir.write("project/assets/robot.urdf", "<robot name=\"r\"/>\n");
+  dir.write("project/scenes/m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const auto file = dir.write("project/scenes/s.json", R"({"format": "pivot-scene/1",
+    "bounds": [0, 0, 5, 5], "object": {"size": [0.5, 0.5, 0.7]},
+    "robot": {"model": "assets/robot.urdf"}, "start": [1, 1, 0], "goal": [4, 4, 0],
+    "obstacles": [{"name": "m", "mesh": {"file": "m.obj", "pose": [3, 1, 0]}}]})");
+  Scene scene = loadScene(file);
+  // A name that finds nothing (the file went away since the scene was read).
+  scene.obstacles.push_back(scene.obstacles[0]);
+  std::get<MeshObstacle>(scene.obstacles[1].shape).file = "missing.obj";
+  const auto meshFile = [](const Scene& s, std::size_t i) {
+    return std::get<MeshObstacle>(s.obstacles[i].shape).file;
+  };
+
+  // One folder down: both are still found in the folder above, and stay as they were.
+  Scene down = scene;
+  moveScene(down, dir.path() / "project/scenes/copies/s.json");
+  EXPECT_EQ(down.robot.model, "assets/robot.urdf");
+  EXPECT_EQ(meshFile(down, 0), "m.obj");
+  EXPECT_EQ(meshFile(down, 1), "missing.obj");
+
+  // Out of the project: both become absolute, and both still name the same files.
+  Scene out = scene;
+  moveScene(out, dir.path() / "elsewhere/s.json");
+  EXPECT_EQ(out.source, dir.path() / "elsewhere/s.json");
+  ASSERT_TRUE(std::filesystem::path(out.robot.model).is_absolute()) << out.robot.model;
+  const auto model = resolveScenePath(out, out.robot.model);
+  ASSERT_TRUE(model.has_value());
+  EXPECT_TRUE(std::filesystem::equivalent(*model, dir.path() / "project/assets/robot.urdf"));
+  const auto mesh = resolveScenePath(out, meshFile(out, 0));
+  ASSERT_TRUE(mesh.has_value());
+  EXPECT_TRUE(std::filesystem::equivalent(*mesh, dir.path() / "project/scenes/m.obj"));
+  EXPECT_EQ(meshFile(out, 1), "missing.obj");
+  // Saved and read back there, the scene names the same model.
+  out.obstacles.pop_back();
+  saveScene(out, out.source);
+  const Scene back = loadScene(out.source);
+  EXPECT_TRUE(resolveScenePath(back, back.robot.model).has_value());
+}
+
 TEST(SceneJson, SaveKeepsNoteAndUnknownFields) {
   test::TempDir dir;
   const auto file =
