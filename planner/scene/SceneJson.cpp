@@ -94,6 +94,19 @@ Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesys
   return o;
 }
 
+// The relative `file` beside `source` or in a folder above it.
+std::optional<std::filesystem::path> findAbove(const std::filesystem::path& source,
+                                               const std::filesystem::path& file) {
+  std::error_code ec;
+  std::filesystem::path dir = std::filesystem::absolute(source, ec).parent_path();
+  while (!dir.empty()) {
+    if (std::filesystem::is_regular_file(dir / file, ec)) return (dir / file).lexically_normal();
+    if (dir == dir.root_path()) break;
+    dir = dir.parent_path();
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::filesystem::path> findBeside(const std::filesystem::path& source,
@@ -104,14 +117,8 @@ std::optional<std::filesystem::path> findBeside(const std::filesystem::path& sou
     if (std::filesystem::is_regular_file(p, ec)) return p;
     return std::nullopt;
   }
-  if (!source.empty()) {
-    std::filesystem::path dir = std::filesystem::absolute(source, ec).parent_path();
-    while (!dir.empty()) {
-      if (std::filesystem::is_regular_file(dir / p, ec)) return (dir / p).lexically_normal();
-      if (dir == dir.root_path()) break;
-      dir = dir.parent_path();
-    }
-  }
+  if (!source.empty())
+    if (auto found = findAbove(source, p)) return found;
   if (std::filesystem::is_regular_file(p, ec)) return p;
   return std::nullopt;
 }
@@ -127,13 +134,7 @@ void moveScene(Scene& scene, const std::filesystem::path& file) {
     const auto now = findBeside(scene.source, name);
     if (!now) return;
     // Beside the new file or above it only: the working directory is not where the file is.
-    std::optional<std::filesystem::path> then;
-    std::filesystem::path dir = std::filesystem::absolute(file, ec).parent_path();
-    while (!dir.empty() && !then) {
-      if (std::filesystem::is_regular_file(dir / name, ec)) then = dir / name;
-      if (dir == dir.root_path()) break;
-      dir = dir.parent_path();
-    }
+    const auto then = findAbove(file, name);
     if (then && std::filesystem::equivalent(*then, *now, ec)) return;
     name = std::filesystem::absolute(*now, ec).lexically_normal().string();
   };

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include <mujoco/mujoco.h>
 
@@ -193,7 +194,8 @@ class Replay {
   SimulationResult run(const std::function<bool(double)>& progress);
 
  private:
-  /// The hands' hold on the box at this frame of the plan: each palm's point on the box, fixed
+  /// The hands' hold on the box at this frame of the plan (its link poses in plannedFrom_):
+  /// each palm's point on the box, fixed
   /// when the grasp `begins`, and its orientation on the box, as the plan has it now (the plan
   /// turns the palm on the face within a cone).
   void holdAsPlanned(const MotionFrame& plan, bool begins);
@@ -240,7 +242,9 @@ class Replay {
   bool grasping_ = false;
   double letGo_ = 0.0;   // s left of the hands' letting go
   double weight_ = 0.0;  // the robot's, N
-  std::vector<Eigen::Isometry3d> plannedLinks_;
+  // The planned link poses of the frames the replay is between, from and to: one forward
+  // kinematics per frame, shared by the grasp, the feedback and the measurements.
+  std::vector<Eigen::Isometry3d> plannedFrom_, plannedTo_;
   // Closed loop: the legs' reach; each sole's offset over the floor from where the plan puts it
   // (and, while it swings, its offset when it was lifted and when it lands) and the body's,
   // their mean; the joints' corrections at the start and the end of the frame being simulated.
@@ -333,9 +337,8 @@ Replay::Replay(const RobotModel& model, const Scene& scene, const Motion& motion
 }
 
 void Replay::holdAsPlanned(const MotionFrame& plan, bool begins) {
-  forwardKinematics(model_, plan.base, plan.q, plannedLinks_);
   for (int hand = 0; hand < 2; ++hand) {
-    const Eigen::Isometry3d& h = plannedLinks_[static_cast<std::size_t>(handLinks_[hand])];
+    const Eigen::Isometry3d& h = plannedFrom_[static_cast<std::size_t>(handLinks_[hand])];
     if (begins) handOnBox_[hand] = plan.object.inverse() * h.translation();
     handTurnOnBox_[hand] = plan.object.linear().transpose() * h.linear();
   }
@@ -343,7 +346,6 @@ void Replay::holdAsPlanned(const MotionFrame& plan, bool begins) {
 
 void Replay::trackStance(std::size_t i) {
   const MotionFrame& now = motion_.frames[i];
-  forwardKinematics(model_, now.base, now.q, plannedLinks_);
   for (int f = 0; f < 2; ++f) {
     const std::size_t k = static_cast<std::size_t>(f);
     if (plannedSupport(now.support, f)) {
@@ -351,7 +353,7 @@ void Replay::trackStance(std::size_t i) {
       // edge has not moved over the floor, so only a flat one is measured.
       const Eigen::Isometry3d sole = bodyPose(d_.get(), soleBodies_[f]);
       if (std::acos(std::clamp(sole.linear()(2, 2), -1.0, 1.0)) * kDegrees < kStillFootDeg) {
-        const Pose2 planned = floorPose(plannedLinks_[static_cast<std::size_t>(soleLinks_[f])]);
+        const Pose2 planned = floorPose(plannedFrom_[static_cast<std::size_t>(soleLinks_[f])]);
         footDrift_[k] = offsetOver(floorPose(sole), planned);
       }
       swingEnd_[k] = 0;
@@ -392,10 +394,8 @@ void Replay::correct(std::size_t i) {
   // The legs reach from the plan's body carried along with the stance: each sole where the
   // stance puts it, a swinging one landing nearer its planned place. The rest of the body (the
   // hands with the box) moves with the stance as planned.
-  forwardKinematics(model_, to.base, to.q, plannedLinks_);
   for (std::size_t f = 0; f < 2; ++f)
-    soleTargets_[f] =
-        offsetBy(footDrift_[f], plannedLinks_[static_cast<std::size_t>(soleLinks_[f])]);
+    soleTargets_[f] = offsetBy(footDrift_[f], plannedTo_[static_cast<std::size_t>(soleLinks_[f])]);
   Eigen::VectorXd q = to.q;
   legs_->reach(offsetBy(bodyDrift_, to.base), soleTargets_, q);
   correctionTo_ = q - to.q;
@@ -525,7 +525,6 @@ SimulationSample Replay::measure(const MotionFrame& from, const MotionFrame& to,
     s.zmp_margin_m = polygonMargin(supportPolygon(stance, left, right, {}), s.zmp);
   }
 
-  forwardKinematics(model_, to.base, to.q, plannedLinks_);
   for (int f = 0; f < 2; ++f) {
     if (!plannedSupport(to.support, f)) {
       inStance_[f] = false;
@@ -537,7 +536,7 @@ SimulationSample Replay::measure(const MotionFrame& from, const MotionFrame& to,
     if (s.tilt_deg < kUprightDeg && s.foot_tilt_deg[f] < kFlatFootDeg &&
         c.per_foot[f] > kStanceShare * weight_) {
       const Pose2 d = offsetOver(floorPose(soles[f]),
-                                 floorPose(plannedLinks_[static_cast<std::size_t>(soleLinks_[f])]));
+                                 floorPose(plannedTo_[static_cast<std::size_t>(soleLinks_[f])]));
       result_.max_stance_drift_m = std::max(result_.max_stance_drift_m, std::hypot(d.x, d.y));
       result_.max_stance_turn_deg =
           std::max(result_.max_stance_turn_deg, std::abs(d.yaw) * kDegrees);
@@ -661,9 +660,12 @@ SimulationResult Replay::run(const std::function<bool(double)>& progress) {
   const std::vector<MotionFrame>& frames = motion_.frames;
   const double h = m_->opt.timestep;
   const auto start = std::chrono::steady_clock::now();
+  forwardKinematics(model_, frames.front().base, frames.front().q, plannedTo_);
   for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
     const MotionFrame& from = frames[i];
     const MotionFrame& to = frames[i + 1];
+    std::swap(plannedFrom_, plannedTo_);
+    forwardKinematics(model_, to.base, to.q, plannedTo_);
     if (from.grasp) holdAsPlanned(from, !grasping_);
     // Hands that let go open over grasp_release_s, not at once.
     if (grasping_ && !from.grasp) letGo_ = settings_.grasp_release_s;
