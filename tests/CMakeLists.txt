@@ -82,6 +82,9 @@ add_test(NAME gui_idle_under_xvfb
 add_test(NAME gui_key_taps_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
           ${CMAKE_CURRENT_SOURCE_DIR}/gui/key_taps.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
+add_test(NAME gui_select_and_type_under_xvfb
+  COMMAND xvfb-run -a -s "-screen 0 1600x1000x24"
+          ${CMAKE_CURRENT_SOURCE_DIR}/gui/select_and_type.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
 if(PIVOT_SANITIZE)
   # The asan test preset sets ASAN_OPTIONS=intercept_tls_get_addr=0 (docs/reliability.md): the
   # sanitizer runtime of clang 14 sometimes takes a dynamic TLS block for a glibc 2.19 one and its
@@ -89,6 +92,7 @@ if(PIVOT_SANITIZE)
   # it. A library the window loads and unloads before exit leaves strings LeakSanitizer can only
   # report as "<unknown module>" (none of our frames): leaks are not checked for these tests.
   set_tests_properties(gui_window_smoke_under_xvfb gui_key_taps_under_xvfb gui_idle_under_xvfb
+                       gui_select_and_type_under_xvfb
                        PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0:intercept_tls_get_addr=0)
 endif()
 

@@ -21,23 +21,40 @@ void refreshModifiers(ImGuiIO& io) {
 KeyTaps::KeyTaps(GLFWwindow* window) : window_(window) {
   active = this;
   backend_ = glfwSetKeyCallback(window, &KeyTaps::onKey);
+  backendChar_ = glfwSetCharCallback(window, &KeyTaps::onChar);
 }
 
 KeyTaps::~KeyTaps() {
   glfwSetKeyCallback(window_, backend_);
+  glfwSetCharCallback(window_, backendChar_);
   active = nullptr;
 }
 
 bool KeyTaps::busy() const {
   for (const Key& k : keys_)
     if (k.tap || k.mustStayUp || k.pressNext || k.queued > 0) return true;
-  return false;
+  return !heldChars_.empty();
 }
 
 void KeyTaps::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
   if (!active) return;
   if (active->backend_) active->backend_(window, key, scancode, action, mods);
   active->key(key, action);
+}
+
+void KeyTaps::onChar(GLFWwindow* window, unsigned int c) {
+  if (!active) return;
+  if (active->commandKeyHeldByTap() || !active->heldChars_.empty())
+    active->heldChars_.push_back(c);  // kept in order behind those already held
+  else if (active->backendChar_)
+    active->backendChar_(window, c);
+}
+
+bool KeyTaps::commandKeyHeldByTap() const {
+  for (const int key :
+       {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER})
+    if (keys_[static_cast<std::size_t>(key)].tap) return true;
+  return false;
 }
 
 void KeyTaps::key(int key, int action) {
@@ -97,6 +114,10 @@ void KeyTaps::beginFrame() {
     }
   }
   refreshModifiers(io);
+  if (!commandKeyHeldByTap() && backendChar_) {
+    for (const unsigned int c : heldChars_) backendChar_(window_, c);
+    heldChars_.clear();
+  }
 }
 
 }  // namespace pivot::app

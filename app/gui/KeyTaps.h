@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 
 #include <array>
+#include <vector>
 
 namespace pivot::app {
 
@@ -14,7 +15,9 @@ namespace pivot::app {
 /// from an earlier frame and released after another went down in this frame (a fast chord
 /// split across two frames, as when an event wakes the sleeping window) stays down for this
 /// frame too. A key shown down last frame, released and pressed again in this frame's events, is
-/// shown up now and down at the next, so that press counts as well.
+/// shown up now and down at the next, so that press counts as well. Characters typed while Ctrl
+/// or Super is shown down only by such a tap (Ctrl+A, then the text at once) wait for the next
+/// frame, when it shows up: ImGui's text fields drop characters while Ctrl looks held.
 class KeyTaps {
  public:
   /// Installs the callback on `window`; call after ImGui_ImplGlfw_InitForOpenGL. One at a time.
@@ -31,7 +34,10 @@ class KeyTaps {
 
  private:
   static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+  static void onChar(GLFWwindow* window, unsigned int c);
   void key(int key, int action);
+  /// Ctrl or Super is released but still shown down this frame.
+  bool commandKeyHeldByTap() const;
 
   /// What ImGui is shown of one key this frame, besides the back end's KeysDown.
   struct Key {
@@ -45,6 +51,8 @@ class KeyTaps {
   static constexpr int kKeys = 512;  ///< ImGuiIO::KeysDown's size in ImGui 1.86
   GLFWwindow* window_;
   GLFWkeyfun backend_ = nullptr;
+  GLFWcharfun backendChar_ = nullptr;
+  std::vector<unsigned int> heldChars_;  ///< typed while a command key was held by a tap
   std::array<Key, kKeys> keys_{};
   bool anyPressThisFrame_ = false;
 };
