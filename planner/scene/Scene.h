@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -41,6 +42,7 @@ struct Obstacle {
   std::string name;
   std::variant<BoxObstacle, MeshObstacle> shape;
   Json extra = Json::object();  ///< unknown fields, kept on save
+  std::set<std::string> given;  ///< optional fields the file wrote ("yaw"), kept on save
 };
 
 struct RobotSpec {
@@ -80,6 +82,10 @@ struct Scene {
 
   std::filesystem::path source;  ///< the file it was read from, if any
   Json extra = Json::object();   ///< unknown fields of every section, kept on save
+  /// The optional fields the file wrote ("robot.model", "planner.seed"): saved even when they
+  /// hold their defaults, where an optional field the file did not have is saved only when it
+  /// differs from its default.
+  std::set<std::string> given;
 };
 
 /// Walls 1 m thick and 10 m high just outside the bounds (below, above, left, right): how the

@@ -65,8 +65,8 @@ Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesys
     s.expectArray(2);
     box.sx = size(s.at(0), kCoordinate);
     box.sy = size(s.at(1), kCoordinate);
-    if (auto y = b.find("yaw")) box.yaw = y->inRange(-kAngle, kAngle);
-    if (auto h = b.find("height")) box.height = size(*h, kCoordinate);
+    if (auto y = b.find("yaw")) box.yaw = y->inRange(-kAngle, kAngle), o.given.insert("yaw");
+    if (auto h = b.find("height")) box.height = size(*h, kCoordinate), o.given.insert("height");
     o.shape = box;
     o.extra = unknownMembers(r.value(), {"name", "box"});
     Json boxExtra = unknownMembers(b.value(), {"center", "size", "yaw", "height"});
@@ -84,8 +84,8 @@ Obstacle readObstacle(const JsonReader& r, std::size_t index, const std::filesys
              "' not found (looked beside the scene, in the folders above it and in the working "
              "directory)");
     mesh.resolved = *found;
-    if (auto p = m.find("pose")) mesh.pose = readPose(*p);
-    if (auto s = m.find("scale")) mesh.scale = size(*s, kCoordinate);
+    if (auto p = m.find("pose")) mesh.pose = readPose(*p), o.given.insert("pose");
+    if (auto s = m.find("scale")) mesh.scale = size(*s, kCoordinate), o.given.insert("scale");
     o.shape = mesh;
     o.extra = unknownMembers(r.value(), {"name", "mesh"});
     Json meshExtra = unknownMembers(m.value(), {"file", "pose", "scale"});
@@ -166,6 +166,9 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
                 "\"");
 
   scene.name = root.has("name") ? root.at("name").string() : file.stem().string();
+  // The optional members the file wrote, by dotted name, saved back even at their defaults.
+  auto given = [&](const std::string& key) { scene.given.insert(key); };
+  if (root.has("name")) given("name");
   if (auto n = root.find("note")) scene.note = n->string();
 
   const JsonReader b = root.at("bounds");
@@ -183,22 +186,28 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
   scene.object_sx = size(objectSize.at(0), kBodySize);
   scene.object_sy = size(objectSize.at(1), kBodySize);
   scene.object_sz = size(objectSize.at(2), kBodySize);
-  if (auto m = object.find("mass")) scene.object_mass = m->inRange(0.0, 1000.0);
-  if (auto f = object.find("friction")) scene.object_friction = f->inRange(0.0, 5.0);
+  if (auto m = object.find("mass"))
+    scene.object_mass = m->inRange(0.0, 1000.0), given("object.mass");
+  if (auto f = object.find("friction"))
+    scene.object_friction = f->inRange(0.0, 5.0), given("object.friction");
 
   if (auto r = root.find("robot")) {
     r->expectObject();
-    if (auto m = r->find("model")) scene.robot.model = m->string();
+    given("robot");
+    if (auto m = r->find("model")) scene.robot.model = m->string(), given("robot.model");
     if (auto f = r->find("footprint")) {
       f->expectArray(2);
       scene.robot.depth = size(f->at(0), kBodySize);
       scene.robot.width = size(f->at(1), kBodySize);
+      given("robot.footprint");
     }
-    if (auto h = r->find("height")) scene.robot.height = size(*h, kBodySize);
-    if (auto g = r->find("grasp_gap")) scene.robot.grasp_gap = g->inRange(0.0, kBodySize);
+    if (auto h = r->find("height")) scene.robot.height = size(*h, kBodySize), given("robot.height");
+    if (auto g = r->find("grasp_gap"))
+      scene.robot.grasp_gap = g->inRange(0.0, kBodySize), given("robot.grasp_gap");
   }
 
   if (auto g = root.find("grasps")) {
+    given("grasps");
     if (g->value().is_string()) {
       if (g->string() != "faces")
         g->fail("expected \"faces\" or a list of [dx, dy, dyaw], got " + describeJson(g->value()));
@@ -215,6 +224,7 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
   scene.goal = readPose(root.at("goal"));
 
   if (auto obs = root.find("obstacles")) {
+    given("obstacles");
     const std::size_t n = obs->expectArrayOfAtMost(limits::kObstacles, "obstacles");
     for (std::size_t i = 0; i < n; ++i)
       scene.obstacles.push_back(readObstacle(obs->at(i), i, file));
@@ -222,6 +232,10 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
 
   if (auto p = root.find("planner")) {
     p->expectObject();
+    given("planner");
+    for (const char* key :
+         {"turning_radius", "seed", "time_limit_s", "walk_turning_radius", "walk_linear_max"})
+      if (p->has(key)) given(std::string("planner.") + key);
     PlannerSettings& s = scene.planner;
     using limits::kSceneMaxTurningRadius, limits::kSceneMinTurningRadius;
     if (auto v = p->find("turning_radius"))
@@ -248,24 +262,37 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
 }
 
 Json sceneToJson(const Scene& scene) {
+  // An optional member is written when the file had it or it differs from its default, so a
+  // saved scene says what its author said and no more.
+  const Scene defaults;
+  const auto keep = [&](const std::string& key, bool differs) {
+    return differs || scene.given.contains(key);
+  };
   Json out = Json::object();
   out["format"] = kSceneFormat;
-  out["name"] = scene.name;
+  if (keep("name", scene.source.empty() || scene.name != scene.source.stem().string()))
+    out["name"] = scene.name;
   if (!scene.note.empty()) out["note"] = scene.note;
   out["bounds"] =
       Json::array({scene.bounds.xmin, scene.bounds.ymin, scene.bounds.xmax, scene.bounds.ymax});
   out["object"] = {{"size", Json::array({scene.object_sx, scene.object_sy, scene.object_sz})}};
-  // Written only when set: most scenes keep the defaults.
-  const Scene defaults;
-  if (scene.object_mass != defaults.object_mass) out["object"]["mass"] = scene.object_mass;
-  if (scene.object_friction != defaults.object_friction)
+  if (keep("object.mass", scene.object_mass != defaults.object_mass))
+    out["object"]["mass"] = scene.object_mass;
+  if (keep("object.friction", scene.object_friction != defaults.object_friction))
     out["object"]["friction"] = scene.object_friction;
-  out["robot"] = {{"model", scene.robot.model},
-                  {"footprint", Json::array({scene.robot.depth, scene.robot.width})},
-                  {"height", scene.robot.height},
-                  {"grasp_gap", scene.robot.grasp_gap}};
+
+  const RobotSpec& r = scene.robot;
+  const RobotSpec& r0 = defaults.robot;
+  Json robot = Json::object();
+  if (keep("robot.model", r.model != r0.model)) robot["model"] = r.model;
+  if (keep("robot.footprint", r.depth != r0.depth || r.width != r0.width))
+    robot["footprint"] = Json::array({r.depth, r.width});
+  if (keep("robot.height", r.height != r0.height)) robot["height"] = r.height;
+  if (keep("robot.grasp_gap", r.grasp_gap != r0.grasp_gap)) robot["grasp_gap"] = r.grasp_gap;
+  if (keep("robot", !robot.empty())) out["robot"] = robot;
+
   if (scene.grasps_are_faces) {
-    out["grasps"] = "faces";
+    if (keep("grasps", false)) out["grasps"] = "faces";
   } else {
     Json g = Json::array();
     for (const Pose2& p : scene.grasps) g.push_back(poseJson(p));
@@ -273,29 +300,46 @@ Json sceneToJson(const Scene& scene) {
   }
   out["start"] = poseJson(scene.start);
   out["goal"] = poseJson(scene.goal);
+
   Json obstacles = Json::array();
   for (const Obstacle& o : scene.obstacles) {
+    const auto keepField = [&](const char* key, bool differs) {
+      return differs || o.given.contains(key);
+    };
     Json j = Json::object();
     j["name"] = o.name;
     if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
-      j["box"] = {{"center", Json::array({b->cx, b->cy})},
-                  {"size", Json::array({b->sx, b->sy})},
-                  {"yaw", b->yaw},
-                  {"height", b->height}};
+      const BoxObstacle b0;
+      Json box = {{"center", Json::array({b->cx, b->cy})}, {"size", Json::array({b->sx, b->sy})}};
+      if (keepField("yaw", b->yaw != b0.yaw)) box["yaw"] = b->yaw;
+      if (keepField("height", b->height != b0.height)) box["height"] = b->height;
+      j["box"] = box;
     } else {
       const auto& m = std::get<MeshObstacle>(o.shape);
-      j["mesh"] = {{"file", m.file}, {"pose", poseJson(m.pose)}, {"scale", m.scale}};
+      const MeshObstacle m0;
+      Json mesh = {{"file", m.file}};
+      if (keepField("pose", m.pose != m0.pose)) mesh["pose"] = poseJson(m.pose);
+      if (keepField("scale", m.scale != m0.scale)) mesh["scale"] = m.scale;
+      j["mesh"] = mesh;
     }
     mergeUnknown(j, o.extra);
     obstacles.push_back(j);
   }
-  out["obstacles"] = obstacles;
+  if (keep("obstacles", !obstacles.empty())) out["obstacles"] = obstacles;
+
   const PlannerSettings& s = scene.planner;
-  out["planner"] = {{"turning_radius", s.turning_radius},
-                    {"seed", s.seed},
-                    {"time_limit_s", s.time_limit_s},
-                    {"walk_turning_radius", s.walk_turning_radius},
-                    {"walk_linear_max", s.walk_linear_max}};
+  const PlannerSettings& s0 = defaults.planner;
+  Json planner = Json::object();
+  if (keep("planner.turning_radius", s.turning_radius != s0.turning_radius))
+    planner["turning_radius"] = s.turning_radius;
+  if (keep("planner.seed", s.seed != s0.seed)) planner["seed"] = s.seed;
+  if (keep("planner.time_limit_s", s.time_limit_s != s0.time_limit_s))
+    planner["time_limit_s"] = s.time_limit_s;
+  if (keep("planner.walk_turning_radius", s.walk_turning_radius != s0.walk_turning_radius))
+    planner["walk_turning_radius"] = s.walk_turning_radius;
+  if (keep("planner.walk_linear_max", s.walk_linear_max != s0.walk_linear_max))
+    planner["walk_linear_max"] = s.walk_linear_max;
+  if (keep("planner", !planner.empty())) out["planner"] = planner;
   mergeUnknown(out, scene.extra);
   return out;
 }

@@ -62,6 +62,43 @@ TEST(SceneJson, DefaultsApplyWhenSectionsAreAbsent) {
   EXPECT_TRUE(scene.obstacles.empty());
 }
 
+TEST(SceneJson, SavingWritesWhatTheFileSaidAndWhatChanged) {
+  test::TempDir dir;
+  const auto file = dir.write("few.json", R"({"format": "pivot-scene/1", "bounds": [0, 0, 5, 5],
+    "object": {"size": [0.4, 0.6, 0.7]}, "planner": {"seed": 1},
+    "start": [1, 1, 0], "goal": [4, 4, 1],
+    "obstacles": [{"name": "b", "box": {"center": [2, 2], "size": [1, 1], "yaw": 0}}]})");
+  Scene scene = loadScene(file);
+  const Json same = sceneToJson(scene);
+  // Defaults the file never had are not added; a default the file wrote is kept.
+  EXPECT_FALSE(same.contains("name"));
+  EXPECT_FALSE(same.contains("robot"));
+  EXPECT_FALSE(same.contains("grasps"));
+  EXPECT_EQ(same["planner"], Json({{"seed", 1}}));
+  EXPECT_EQ(same["obstacles"][0]["box"], Json::parse(R"({"center": [2, 2], "size": [1, 1],
+    "yaw": 0})"));
+  // What was changed is written, whether or not the file had it.
+  scene.planner.time_limit_s = 7.0;
+  scene.robot.grasp_gap = 0.2;
+  std::get<BoxObstacle>(scene.obstacles[0].shape).height = 2.0;
+  const Json changed = sceneToJson(scene);
+  EXPECT_EQ(changed["planner"], Json({{"seed", 1}, {"time_limit_s", 7.0}}));
+  EXPECT_EQ(changed["robot"], Json({{"grasp_gap", 0.2}}));
+  EXPECT_EQ(changed["obstacles"][0]["box"]["height"], 2.0);
+  saveScene(scene, dir.path() / "few2.json");
+  const Scene again = loadScene(dir.path() / "few2.json");
+  EXPECT_DOUBLE_EQ(again.planner.time_limit_s, 7.0);
+  EXPECT_DOUBLE_EQ(again.robot.grasp_gap, 0.2);
+  EXPECT_EQ(again.robot.model, scene.robot.model);
+  // A scene made from nothing writes its name and no default.
+  Scene fresh;
+  fresh.name = "fresh";
+  const Json made = sceneToJson(fresh);
+  EXPECT_EQ(made["name"], "fresh");
+  EXPECT_FALSE(made.contains("planner"));
+  EXPECT_FALSE(made.contains("robot"));
+}
+
 TEST(SceneJson, ExplicitGraspListIsKept) {
   test::TempDir dir;
   const auto file = dir.write("g.json", R"({"format": "pivot-scene/1", "bounds": [0, 0, 5, 5],
