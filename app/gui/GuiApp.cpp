@@ -431,7 +431,7 @@ double GuiApp::playbackDuration() const {
 
 render::Insets GuiApp::insets() const {
   const float menu = ImGui::GetFrameHeight();
-  return {static_cast<int>(kGuiPanelWidth), 0, static_cast<int>(menu),
+  return {static_cast<int>(state_.panelWidth), 0, static_cast<int>(menu),
           static_cast<int>(kGuiBottomHeight)};
 }
 
@@ -602,15 +602,12 @@ void GuiApp::viewportInput() {
 
 render::Status GuiApp::drawViewport() {
   const render::Size size = context_->size();
+  // A new scene, a resized window or panel: the scene is framed again in the space left.
   if (!state_.framed || state_.top.viewport.width != size.width ||
       state_.top.viewport.height != size.height) {
-    if (!state_.framed) {
-      state_.top = render::TopCamera::frame(state_.scene.bounds, size, 0.05, insets());
-      state_.orbit = render::OrbitCamera::frame(state_.scene.bounds, size);
-      state_.framed = true;
-    }
-    state_.top.viewport = size;
-    state_.orbit.viewport = size;
+    state_.top = render::TopCamera::frame(state_.scene.bounds, size, 0.05, insets());
+    state_.orbit = render::OrbitCamera::frame(state_.scene.bounds, size);
+    state_.framed = true;
   }
   render::Frame f;
   f.scene = &state_.scene;

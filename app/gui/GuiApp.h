@@ -32,8 +32,10 @@
 
 namespace pivot::app {
 
-/// The fixed layout: a panel on the left, a bar at the bottom, the viewport in between.
-inline constexpr float kGuiPanelWidth = 390.0f;
+/// The layout: a panel on the left (its right edge drags to resize it), a bar at the bottom,
+/// the viewport in between.
+inline constexpr float kGuiPanelDefaultWidth = 390.0f;
+inline constexpr float kGuiPanelMinWidth = 300.0f;
 inline constexpr float kGuiBottomHeight = 118.0f;
 
 /// What the left panel shows, and so what the viewport and the bottom bar are for.
@@ -125,6 +127,7 @@ struct GuiState {
 
   // View and editing.
   GuiMode mode = GuiMode::Edit;
+  float panelWidth = kGuiPanelDefaultWidth;  ///< the left panel's, as last drawn
   bool perspective = false;
   render::TopCamera top;
   render::OrbitCamera orbit;

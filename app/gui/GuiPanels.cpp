@@ -46,6 +46,11 @@ struct SceneWidget {
   }
 };
 
+// What the widget just drawn means, shown while the mouse rests on it.
+void hint(const char* text) {
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
+}
+
 // Coloured text that wraps at the panel's edge instead of running off it.
 void colouredWrapped(const ImVec4& c, const std::string& text) {
   ImGui::PushStyleColor(ImGuiCol_Text, c);
@@ -200,10 +205,18 @@ void GuiApp::leftPanel() {
   const ImGuiIO& io = ImGui::GetIO();
   const float top = ImGui::GetFrameHeight();
   ImGui::SetNextWindowPos({0, top});
-  ImGui::SetNextWindowSize({kGuiPanelWidth, io.DisplaySize.y - top});
+  // The width is the user's (dragging the right edge), the height the window's.
+  const float widest = std::max(kGuiPanelMinWidth, 0.6f * io.DisplaySize.x);
+  ImGui::SetNextWindowSizeConstraints({kGuiPanelMinWidth, io.DisplaySize.y - top},
+                                      {widest, io.DisplaySize.y - top});
+  ImGui::SetNextWindowSize(
+      {std::clamp(state_.panelWidth, kGuiPanelMinWidth, widest), io.DisplaySize.y - top});
   ImGui::Begin("Pivot", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoTitleBar);
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
+  if (const float width = ImGui::GetWindowWidth(); width != state_.panelWidth) {
+    state_.panelWidth = width;
+    state_.framed = false;  // the viewport's free space changed: frame the scene in it again
+  }
   // Fields leave room for the longest label beside them, which ImGui would otherwise clip.
   const float labels =
       ImGui::CalcTextSize("turning radius (m)").x + 2.0f * ImGui::GetStyle().ItemInnerSpacing.x;
@@ -271,7 +284,7 @@ void GuiApp::scenePanel() {
     Obstacle o;
     o.name = "box_" + std::to_string(s.obstacles.size() + 1);
     const Eigen::Vector2d c =
-        floorAt(kGuiPanelWidth + (ImGui::GetIO().DisplaySize.x - kGuiPanelWidth) / 2,
+        floorAt(state_.panelWidth + (ImGui::GetIO().DisplaySize.x - state_.panelWidth) / 2,
                 ImGui::GetIO().DisplaySize.y / 2);
     o.shape = BoxObstacle{c.x(), c.y(), 1.0, 0.2, 0.0, 1.0};
     s.obstacles.push_back(o);
@@ -288,7 +301,7 @@ void GuiApp::scenePanel() {
     m.file = meshFile;
     if (const auto found = resolveScenePath(s, m.file)) m.resolved = *found;
     const Eigen::Vector2d c =
-        floorAt(kGuiPanelWidth + (ImGui::GetIO().DisplaySize.x - kGuiPanelWidth) / 2,
+        floorAt(state_.panelWidth + (ImGui::GetIO().DisplaySize.x - state_.panelWidth) / 2,
                 ImGui::GetIO().DisplaySize.y / 2);
     m.pose = {c.x(), c.y(), 0.0};
     o.shape = m;
@@ -304,6 +317,9 @@ void GuiApp::scenePanel() {
   if (ImGui::BeginListBox("##objects", {-1, 150})) {
     auto item = [&](const std::string& label, Selection sel) {
       if (ImGui::Selectable(label.c_str(), state_.selection == sel)) state_.selection = sel;
+      // A long name is cut at the list's edge: the whole of it on hover.
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s", label.substr(0, label.find("##")).c_str());
     };
     item("box at start", {Selection::Kind::Start, -1});
     item("box at goal", {Selection::Kind::Goal, -1});
@@ -322,6 +338,7 @@ void GuiApp::scenePanel() {
       ++state_.version;
       afterChange();
     }
+    hint("the room: xmin, ymin, xmax, ymax (m); planning keeps everything inside it");
     w.track();
     double size[3] = {s.object_sx, s.object_sy, s.object_sz};
     const double minSide = 0.05;
@@ -332,6 +349,7 @@ void GuiApp::scenePanel() {
       ++state_.version;
       afterChange();
     }
+    hint("the box's sides along its x and y, and its height (m)");
     w.track();
     double foot[2] = {s.robot.depth, s.robot.width};
     if (ImGui::DragScalarN("robot footprint", ImGuiDataType_Double, foot, 2, 0.01f, &minSide)) {
@@ -340,6 +358,7 @@ void GuiApp::scenePanel() {
       ++state_.version;
       afterChange();
     }
+    hint("the robot's rectangle on the floor: depth along its heading, width across (m)");
     w.track();
     const double zero = 0.0;
     if (ImGui::DragScalar("grasp gap", ImGuiDataType_Double, &s.robot.grasp_gap, 0.005f, &zero)) {
@@ -347,6 +366,7 @@ void GuiApp::scenePanel() {
       ++state_.version;
       afterChange();
     }
+    hint("between the footprint's front edge and the face it grasps (m)");
     w.track();
   }
   // What is wrong with the scene, as `pivot check` says it.
@@ -399,7 +419,7 @@ void GuiApp::obstaclePanel() {
       w.track();
     } else {
       auto& m = std::get<MeshObstacle>(o.shape);
-      ImGui::Text("mesh %s", m.file.c_str());
+      ImGui::TextWrapped("mesh %s", m.file.c_str());
       const double minScale = 0.01;
       if (ImGui::DragScalar("scale", ImGuiDataType_Double, &m.scale, 0.01f, &minScale)) {
         m.scale = std::max(m.scale, minScale);
@@ -477,6 +497,7 @@ void GuiApp::plannerPanel() {
   // Seed and time limit are the scene's (its planner section): edits are marked, undone, saved.
   SceneWidget setting{*this, panelEditBefore_, true};
   ImGui::InputScalar("seed", ImGuiDataType_U64, &s.planner.seed);
+  hint("the random seed: the same scene and seed give the same trace and plan");
   setting.track();
   const double limit = s.planner.time_limit_s;
   if (sliderDouble("time limit (s)", s.planner.time_limit_s, 1.0, 300.0, "%.0f") &&
@@ -485,6 +506,7 @@ void GuiApp::plannerPanel() {
     before.planner.time_limit_s = limit;
     settingEdited(before);
   }
+  hint("a run that has not solved by then stops and says so (s)");
   setting.track();
   const double minRadius = 0.05;
   if (ImGui::DragScalar("turning radius (m)", ImGuiDataType_Double, &s.planner.turning_radius,
@@ -493,8 +515,10 @@ void GuiApp::plannerPanel() {
     ++state_.version;
     afterChange();
   }
+  hint("the Reeds-Shepp radius of the box's supporting edge: how tightly a transfer turns (m)");
   w.track();
   sliderInt("visibility stop", state_.settings.visibility_stop, 10, 2000);
+  hint("the visibility PRM stops after this many samples in a row add no guard");
 
   // Plan and Cancel each keep their place, the one that does not apply greyed out: a double
   // click on Plan must not cancel the run it started.
@@ -694,8 +718,8 @@ void GuiApp::statsPanel() {
 
 void GuiApp::bottomBar() {
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos({kGuiPanelWidth, io.DisplaySize.y - kGuiBottomHeight});
-  ImGui::SetNextWindowSize({io.DisplaySize.x - kGuiPanelWidth, kGuiBottomHeight});
+  ImGui::SetNextWindowPos({state_.panelWidth, io.DisplaySize.y - kGuiBottomHeight});
+  ImGui::SetNextWindowSize({io.DisplaySize.x - state_.panelWidth, kGuiBottomHeight});
   ImGui::Begin("bar", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoTitleBar);

@@ -243,7 +243,8 @@ int HeadlessRun::run() {
       case ScriptAction::Kind::Drag:
       case ScriptAction::Kind::Click: {
         std::vector<InputFrame> inputs;
-        const Eigen::Vector2d a0 = pixel(a.from), a1 = pixel(a.to);
+        const Eigen::Vector2d a0 = a.pixels ? a.from : pixel(a.from),
+                              a1 = a.pixels ? a.to : pixel(a.to);
         InputFrame f;
         f.mouse = a0;
         inputs.push_back(f);
@@ -434,6 +435,11 @@ int HeadlessRun::expect(const ScriptAction& a) {
       return fail(a, drawn ? "the CoM and ZMP chart is drawn"
                            : "no CoM and ZMP chart around the playback time");
   }
+  if (auto w = r.find("panel_width")) {
+    const double lo = w->at(std::size_t{0}).number(), hi = w->at(std::size_t{1}).number();
+    if (s.panelWidth < lo || s.panelWidth > hi)
+      return fail(a, "the left panel is " + std::to_string(s.panelWidth) + " px wide");
+  }
   if (auto t = r.find("playback_time")) {
     const double lo = t->at(std::size_t{0}).number(), hi = t->at(std::size_t{1}).number();
     if (s.time < lo || s.time > hi)
@@ -484,6 +490,8 @@ int runHeadlessGui(const std::filesystem::path& scene, const std::filesystem::pa
   }
   ImGuiSession session;
   ImGuiIO& io = ImGui::GetIO();
+  // As the GLFW back end says: ImGui resizes windows from their edges only then.
+  io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
   // The GLFW back end's key indices, so shortcuts read the same keys as in a window.
   io.KeyMap[ImGuiKey_Tab] = keys::kTab;
   io.KeyMap[ImGuiKey_LeftArrow] = keys::kLeft;

@@ -76,6 +76,7 @@ Script loadScript(const std::filesystem::path& file) {
       s.kind = ScriptAction::Kind::Drag;
       s.from = readPoint(a.at("from"));
       s.to = readPoint(a.at("to"));
+      if (auto px = a.find("pixels")) s.pixels = px->boolean();
     } else if (kind == "click") {
       s.kind = ScriptAction::Kind::Click;
       s.from = s.to = readPoint(a.at("at"));

@@ -33,8 +33,9 @@ struct ScriptAction {
   std::string where;  ///< "actions[3]", for messages
   std::string text;   ///< open/save: file; press/set: label; key: "ctrl+z"; snapshot: name
   Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();  ///< floor, m
-  double value = 0.0;  ///< set: the value; wait: frames; wait_planner: timeout, s
-  Json expect;         ///< expect: the expectations object
+  bool pixels = false;  ///< drag: `from` and `to` are window pixels, not floor points
+  double value = 0.0;   ///< set: the value; wait: frames; wait_planner: timeout, s
+  Json expect;          ///< expect: the expectations object
 };
 
 struct Script {

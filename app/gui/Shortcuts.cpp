@@ -23,6 +23,7 @@ constexpr Shortcut kShortcuts[] = {
     {"Space", "Playback", "play or pause"},
     {"wheel", "viewport", "zoom about the mouse (perspective: nearer, farther)"},
     {"right or middle drag", "viewport", "pan (perspective: orbit)"},
+    {"left drag on its right edge", "left panel", "make it wider or narrower"},
 };
 
 }  // namespace
