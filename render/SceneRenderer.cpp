@@ -152,8 +152,10 @@ std::vector<LegendEntry> SceneRenderer::legendFor(const Frame& f) {
   if (r != nullptr && l.has(Layer::Walk) && r->walk.nodeCount() > 0)
     out.push_back({S::Band, {}, palette::kWalkEdge, "walking roadmap"});
   if (f.plan != nullptr && l.has(Layer::Plan)) {
-    out.push_back({S::Band, {}, palette::kTransferTrail, "box carried"});
+    out.push_back({S::Band, {}, palette::kTransferTrail, "box carried (its centre)"});
     out.push_back({S::Band, {}, palette::kTransitTrail, "robot walking"});
+    out.push_back({S::Band, {}, palette::kFootprint, "robot's footprint, every 0.5 m"});
+    out.push_back({S::Band, {}, palette::kSupportEdge, "supporting edge (pivots on it)"});
     if (f.plan->regrasps() > 0)
       out.push_back({S::Marker, MarkerShape::Disc, palette::kRegrasp, "regrasp"});
   }

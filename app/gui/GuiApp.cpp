@@ -458,6 +458,14 @@ Eigen::Vector2d GuiApp::pixelOf(double x, double y) const {
   return {(c.x() / c.w() + 1.0) / 2.0 * v.width, (1.0 - c.y() / c.w()) / 2.0 * v.height};
 }
 
+render::LayerSet GuiApp::debuggerLayers() const {
+  render::LayerSet layers = state_.layers;
+  // The walking roadmap is all there is to see while it is being built.
+  if (state_.cursor && state_.cursor->state().phase == Phase::Walk)
+    layers.set(render::Layer::Walk, true);
+  return layers;
+}
+
 std::optional<GuiState::NodeRef> GuiApp::nodeNear(double px, double py) const {
   if (!state_.cursor) return std::nullopt;
   const RoadmapState& rs = state_.cursor->state();
@@ -468,7 +476,7 @@ std::optional<GuiState::NodeRef> GuiApp::nodeNear(double px, double py) const {
   for (int g = 0; g < static_cast<int>(rs.grasps.size()); ++g)
     refs.push_back({RoadmapRef::Kind::Grasp, g});
   for (const RoadmapRef& ref : refs) {
-    if (!state_.layers.showsRoadmap(ref)) continue;
+    if (!debuggerLayers().showsRoadmap(ref)) continue;
     const render::RoadmapGeometry where(state_.scene, ref, state_.header.turning_radius);
     const Roadmap& r = rs.roadmap(ref);
     for (int i = 0; i < r.nodeCount(); ++i) {
@@ -612,16 +620,22 @@ render::Status GuiApp::drawViewport() {
   render::Frame f;
   f.scene = &state_.scene;
   f.sceneVersion = state_.version;
-  const bool showPlan = state_.plan.has_value();
+  const bool debugging = state_.mode == GuiMode::Debug && state_.cursor;
+  // The debugger shows the plan only from the event that found it on, not over the roadmaps
+  // as they stood before.
+  const bool showPlan = state_.plan.has_value() && (!debugging || state_.cursor->state().solved);
   f.plan = showPlan ? &*state_.plan : nullptr;
   f.planVersion = state_.planVersion;
   f.layers = state_.layers;
   if (state_.world) f.footprints = &state_.world->footprints();
   f.legendTop = insets().top;
-  if (state_.mode == GuiMode::Debug && state_.cursor) {
+  if (debugging) {
     f.roadmaps = &state_.cursor->state();
     f.turningRadius = state_.header.turning_radius;
+    f.layers = debuggerLayers();
   }
+  state_.planDrawn = f.plan != nullptr && f.layers.has(render::Layer::Plan);
+  state_.walkDrawn = f.roadmaps != nullptr && f.layers.has(render::Layer::Walk);
   render::DrawList robotBody, simulatedBody;
   if (const Motion* m = currentMotion(); m && state_.mode == GuiMode::Playback) {
     // The whole-body motion's frame: HRP-2 as the IK made it, the box tilted.

@@ -121,6 +121,9 @@ struct GuiState {
   double time = 0.0;
   /// The CoM and ZMP strip chart as last drawn (a script can expect it).
   BalanceWindow balance;
+  /// What the viewport drew last frame: the plan, and the walking roadmap (scripts expect them).
+  bool planDrawn = false;
+  bool walkDrawn = false;
   bool playing = false;
   double speed = 1.0;
   bool loop = false;
@@ -225,6 +228,8 @@ class GuiApp {
   bool sliderDouble(const char* label, double& value, double lo, double hi, const char* format);
   void seek(std::size_t count);
   std::optional<GuiState::NodeRef> nodeNear(double px, double py) const;
+  /// The layers the debugger draws: the user's, with the walking roadmap during its phase.
+  render::LayerSet debuggerLayers() const;
   render::CameraView cameraView() const;
   render::Insets insets() const;
   void buildOverlay(render::DrawList& out) const;

@@ -13,6 +13,7 @@
 #include "PlannerOptions.h"
 #include "Shortcuts.h"
 #include "collision/Assembly.h"
+#include "optimize/PlanOptimizer.h"
 #include "render/Palette.h"
 #include "scene/SceneJson.h"
 
@@ -49,6 +50,12 @@ struct SceneWidget {
 // What the widget just drawn means, shown while the mouse rests on it.
 void hint(const char* text) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
+}
+
+// A checkbox that shows or hides one layer.
+void layerBox(render::LayerSet& layers, const char* label, render::Layer l) {
+  bool on = layers.has(l);
+  if (ImGui::Checkbox(label, &on)) layers.set(l, on);
 }
 
 // Coloured text that wraps at the panel's edge instead of running off it.
@@ -565,10 +572,7 @@ void GuiApp::debuggerPanel() {
               rs.regrasp.edgeCount());
 
   ImGui::Separator();
-  auto layer = [&](const char* label, render::Layer l) {
-    bool on = state_.layers.has(l);
-    if (ImGui::Checkbox(label, &on)) state_.layers.set(l, on);
-  };
+  auto layer = [&](const char* label, render::Layer l) { layerBox(state_.layers, label, l); };
   layer("object roadmap", render::Layer::Object);
   ImGui::SameLine();
   layer("grasps", render::Layer::Grasps);
@@ -657,6 +661,16 @@ void GuiApp::playbackPanel() {
     ImGui::Text("box %s", poseText(ps.object).c_str());
     ImGui::Text("robot %s", poseText(ps.robot).c_str());
   }
+  // The same switches as the debugger's: one set of layers for every view.
+  layerBox(state_.layers, "plan", render::Layer::Plan);
+  hint("trails, footprints and regrasp points (also in Debug)");
+  ImGui::SameLine();
+  layerBox(state_.layers, "robot", render::Layer::Robot);
+  ImGui::SameLine();
+  layerBox(state_.layers, "legend", render::Layer::Legend);
+  ImGui::SameLine();
+  layerBox(state_.layers, "footprints", render::Layer::Footprints);
+  hint("the obstacles' outlines as planning sees them (F)");
   ImGui::Separator();
   ImGui::Text("Regrasps");
   int k = 0;
@@ -684,33 +698,91 @@ void GuiApp::playbackPanel() {
   if (k == 0) ImGui::TextDisabled("none: the robot never lets go");
 }
 
+namespace {
+
+// A plan statistic's value in words: the unit from the key's suffix (_s, _m), integers whole
+// with thousands apart, lists joined.
+std::string statText(const Json& v, const std::string& key) {
+  char buf[64];
+  const auto ends = [&](const char* suffix) {
+    const std::string x = suffix;
+    return key.size() > x.size() && key.compare(key.size() - x.size(), x.size(), x) == 0;
+  };
+  if (v.is_number_integer() || v.is_number_unsigned()) {
+    std::string digits = std::to_string(v.get<std::int64_t>());
+    for (int at = static_cast<int>(digits.size()) - 3; at > (digits[0] == '-' ? 1 : 0); at -= 3)
+      digits.insert(static_cast<std::size_t>(at), ",");
+    return digits;
+  }
+  if (v.is_number()) {
+    const double x = v.get<double>();
+    std::snprintf(buf, sizeof buf, ends("_s") ? "%.3f s" : ends("_m") ? "%.2f m" : "%.4g", x);
+    return buf;
+  }
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_array()) {
+    std::string out;
+    for (const Json& item : v) out += (out.empty() ? "" : ", ") + statText(item, key);
+    return out.empty() ? "none" : out;
+  }
+  if (v.is_object()) {
+    std::string out;
+    for (auto it = v.begin(); it != v.end(); ++it)
+      out += (out.empty() ? "" : ", ") + statText(it.value(), key) + " " + it.key();
+    return out;
+  }
+  return v.dump();
+}
+
+// "optimized_length_m" -> "optimized length": the unit goes with the value.
+std::string statLabel(std::string key) {
+  for (const char* unit : {"_s", "_m"})
+    if (key.size() > 2 && key.ends_with(unit)) key.resize(key.size() - 2);
+  std::replace(key.begin(), key.end(), '_', ' ');
+  return key;
+}
+
+}  // namespace
+
 void GuiApp::statsPanel() {
   if (!state_.plan) {
     ImGui::TextWrapped("No plan yet.");
     return;
   }
   const Plan& p = *state_.plan;
-  ImGui::Text("status %s, seed %llu, %.2f s", statusName(p.status),
+  ImGui::Text("%s with seed %llu in %.2f s", statusName(p.status),
               static_cast<unsigned long long>(p.seed), p.planning_time_s);
+  const PlanLengths lengths = planLengths(p);
   ImGui::Text("%d regrasps, %zu segments, %zu trace events", p.regrasps(), p.segments.size(),
               state_.events.size());
+  ImGui::TextWrapped("path %.2f m: box path %.2f m + walks %.2f m", lengths.total(), lengths.box_m,
+                     lengths.walk_m);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "A plan's length, everywhere in Pivot: how far the box's supporting edge "
+        "travels while carried, plus how far the robot walks alone.");
   if (ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
-    for (auto it = p.stats.begin(); it != p.stats.end(); ++it) {
-      if (it.value().is_object()) {
-        for (auto jt = it.value().begin(); jt != it.value().end(); ++jt) {
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn();
-          ImGui::Text("%s.%s", it.key().c_str(), jt.key().c_str());
-          ImGui::TableNextColumn();
-          ImGui::TextUnformatted(jt.value().dump().c_str());
-        }
-        continue;
-      }
+    ImGui::TableSetupColumn("statistic", ImGuiTableColumnFlags_WidthFixed);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
+    const auto row = [](const std::string& label, const std::string& value) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(it.key().c_str());
+      ImGui::TextUnformatted(label.c_str());
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(it.value().dump().c_str());
+      ImGui::TextWrapped("%s", value.c_str());
+    };
+    for (auto it = p.stats.begin(); it != p.stats.end(); ++it) {
+      const Json& v = it.value();
+      if (it.key() == "phase_time_s" && v.is_object()) {
+        for (auto jt = v.begin(); jt != v.end(); ++jt)
+          row("time: " + jt.key(), statText(jt.value(), it.key()));
+      } else if (it.key() == "grasp_roadmaps" && v.is_array()) {
+        for (std::size_t g = 0; g < v.size(); ++g)
+          row("grasp " + std::to_string(g) + " roadmap", statText(v[g], ""));
+      } else {
+        row(statLabel(it.key()), statText(v, it.key()));
+      }
     }
     ImGui::EndTable();
   }

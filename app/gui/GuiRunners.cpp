@@ -435,6 +435,13 @@ int HeadlessRun::expect(const ScriptAction& a) {
       return fail(a, drawn ? "the CoM and ZMP chart is drawn"
                            : "no CoM and ZMP chart around the playback time");
   }
+  if (auto p = r.find("plan_drawn"))
+    if (p->boolean() != s.planDrawn)
+      return fail(a, std::string("the plan is ") + (s.planDrawn ? "" : "not ") + "drawn");
+  if (auto w = r.find("walking_drawn"))
+    if (w->boolean() != s.walkDrawn)
+      return fail(a,
+                  std::string("the walking roadmap is ") + (s.walkDrawn ? "" : "not ") + "drawn");
   if (auto w = r.find("panel_width")) {
     const double lo = w->at(std::size_t{0}).number(), hi = w->at(std::size_t{1}).number();
     if (s.panelWidth < lo || s.panelWidth > hi)

@@ -585,10 +585,15 @@ class Optimizer {
 
 }  // namespace
 
+PlanLengths planLengths(const Plan& plan) {
+  PlanLengths out;
+  for (const PlanSegment& seg : plan.segments)
+    (seg.type == PlanSegment::Type::Transfer ? out.box_m : out.walk_m) += segmentLength(seg, 0.0);
+  return out;
+}
+
 double planLength(const Plan& plan) {
-  double total = 0.0;
-  for (const PlanSegment& seg : plan.segments) total += segmentLength(seg, 0.0);
-  return total;
+  return planLengths(plan).total();
 }
 
 OptimizeReport optimizePlan(const Scene& scene, const CollisionWorld& world, Plan& plan, Rng& rng,

@@ -45,6 +45,11 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
   run.plan.stats["replanned_transfers"] = run.optimization.replanned_transfers;
   run.plan.stats["moved_regrasps"] = run.optimization.moved_regrasps;
   run.plan.stats["motion_time_s"] = planMotionSeconds(run.plan, settings.motion_time);
+  const PlanLengths lengths = planLengths(run.plan);
+  run.plan.stats["box_path_m"] = lengths.box_m;
+  run.plan.stats["walk_m"] = lengths.walk_m;
+  // The whole trace, the optimizer's events included: what the debugger steps through.
+  run.plan.stats["trace_events"] = planner.trace().size();
   return run;
 }
 

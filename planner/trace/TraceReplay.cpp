@@ -170,17 +170,18 @@ std::string describeEvent(const TraceEvent& e) {
     case TraceEvent::Type::Edge:
       return "edge " + std::to_string(e.id) + " added to " + e.roadmap.name() +
              " roadmap between nodes " + std::to_string(e.a) + " and " + std::to_string(e.b) +
-             ": " + (e.word.empty() ? "" : e.word + ", ") + "length " + fixed(e.length);
+             ": " + (e.word.empty() ? "" : e.word + ", ") + "length " + fixed(e.length) + " m";
     case TraceEvent::Type::Regrasp:
       return "regrasp link " + std::to_string(e.id) + " between regrasp nodes " +
              std::to_string(e.a) + " and " + std::to_string(e.b) + ": walk from grasp " +
              std::to_string(e.from_grasp) + " to grasp " + std::to_string(e.to_grasp) +
-             " around the box at " + pose(e.q) + ", length " + fixed(e.length);
+             " around the box at " + pose(e.q) + ", a walk of " + fixed(e.length) + " m";
     case TraceEvent::Type::Solution:
       return "solution found: cost " + fixed(e.length) + " s, " + std::to_string(e.regrasps) +
              (e.regrasps == 1 ? " regrasp" : " regrasps");
     case TraceEvent::Type::Optimize:
-      return "optimization: " + e.text + "; length now " + fixed(e.length);
+      return "optimization: " + e.text + "; plan length now " + fixed(e.length) +
+             " m (box path + walks)";
   }
   return "";
 }

@@ -117,7 +117,7 @@ def test_trace_steps_and_replays(planned, tmp_path):
     f = tmp_path / "t.json"
     trace.save(str(f))
     back = pivot.load_trace(str(f))
-    assert len(back) == len(trace) > planned.stats["trace_events"]  # and the optimizer's
+    assert len(back) == len(trace) == planned.stats["trace_events"]  # the optimizer's too
     assert back.event(len(back) - 1) == trace.event(len(trace) - 1)
     assert trace.event(0)["type"] == "phase"
     state = trace.replay()

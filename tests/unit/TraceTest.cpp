@@ -257,7 +257,7 @@ TEST(TraceTest, ReplayRefusesEventsThatDoNotFit) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
               "trace event 9 (edge 0 added to object roadmap between nodes 0 and 7: L+S+, "
-              "length 1.20): node 7 does not exist: the object roadmap has 4 nodes");
+              "length 1.20 m): node 7 does not exist: the object roadmap has 4 nodes");
   }
   ev = good.events();
   ev[12].roadmap = grasp(5);
@@ -355,16 +355,17 @@ TEST(TraceTest, DescribeEventInWords) {
             "node 12 added to grasp 2 roadmap at (3.10, 1.50, 0.00): critical");
   EXPECT_EQ(describeEvent(ev[7]), "node 2 added to object roadmap at (2.50, 1.00, -0.25): guard");
   EXPECT_EQ(describeEvent(ev[9]),
-            "edge 0 added to object roadmap between nodes 0 and 2: L+S+, length 1.20");
+            "edge 0 added to object roadmap between nodes 0 and 2: L+S+, length 1.20 m");
   EXPECT_EQ(describeEvent(ev[18]),
             "regrasp link 0 between regrasp nodes 0 and 1: walk from grasp 0 to grasp 1 around "
-            "the box at (3.10, 1.50, 0.00), length 3.10");
+            "the box at (3.10, 1.50, 0.00), a walk of 3.10 m");
   EXPECT_EQ(describeEvent(ev[22]), "solution found: cost 12.50 s, 1 regrasp");
   TraceEvent two = ev[22];
   two.regrasps = 2;
   EXPECT_EQ(describeEvent(two), "solution found: cost 12.50 s, 2 regrasps");
   EXPECT_EQ(describeEvent(ev[24]),
-            "optimization: shortcut between nodes 3 and 7 \"direct\"; length now 11.25");
+            "optimization: shortcut between nodes 3 and 7 \"direct\"; plan length now 11.25 m (box "
+            "path + walks)");
 }
 
 TEST(TraceTest, MalformedTracesAreRejectedNamingFileAndPath) {
