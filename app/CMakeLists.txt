@@ -1,5 +1,5 @@
-add_executable(pivot
-  main.cpp
+# Everything the executable does, as a library the GUI benchmark links too.
+add_library(pivot_app STATIC
   SceneLoading.cpp
   BenchResults.cpp
   VideoEncoder.cpp
@@ -14,6 +14,7 @@ add_executable(pivot
   commands/GuiCommand.cpp
   gui/BalanceChart.cpp
   gui/EditGeometry.cpp
+  gui/FileBrowser.cpp
   gui/GuiApp.cpp
   gui/GuiPanels.cpp
   gui/GuiRunners.cpp
@@ -31,10 +32,13 @@ add_executable(pivot
   commands/SteerLine.cpp
   commands/ValidateCommand.cpp
 )
-target_include_directories(pivot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(pivot PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                         PIVOT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pivot PRIVATE pivot_planner pivot_simulate pivot_render CLI11::CLI11 Threads::Threads
+target_include_directories(pivot_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pivot_app PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                          PIVOT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pivot_app PUBLIC pivot_planner pivot_simulate pivot_render CLI11::CLI11 Threads::Threads
                                     PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+add_executable(pivot main.cpp)
+target_compile_definitions(pivot PRIVATE PIVOT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pivot PRIVATE pivot_app)
 # build/<preset>/pivot, where the README says it is.
 set_target_properties(pivot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -21,6 +21,7 @@ add_library(pivot_planner
   collision/Solid.cpp
   collision/MotionValidator.cpp
   collision/SceneCheck.cpp
+  plan/Plan.cpp
   plan/PlanJson.cpp
   plan/PlanValidator.cpp
   plan/PlanPlayback.cpp

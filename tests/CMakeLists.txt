@@ -65,7 +65,7 @@ add_test(NAME window_tests_under_xvfb
 # The GUI: scripted runs offscreen (EGL), and the real window under Xvfb.
 foreach(script edit_drag_save undo_redo debugger cancel motion_playback plan_invalid_scene
                open_clears saved_state video help_overlay simulate panel_resize
-               debugger_views)
+               debugger_views browser)
   add_test(NAME gui_script_${script}
     COMMAND $<TARGET_FILE:pivot> gui --headless --size 1024x700
             --script ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.json
@@ -77,6 +77,8 @@ add_test(NAME gui_cancel_crowded_scene
 add_test(NAME gui_window_smoke_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
           $<TARGET_FILE:pivot> gui --frames 120 ${PROJECT_SOURCE_DIR}/scenes/two_passages.json)
+set_tests_properties(gui_window_smoke_under_xvfb PROPERTIES
+                     ENVIRONMENT XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui_config)
 add_test(NAME gui_idle_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24"
           ${CMAKE_CURRENT_SOURCE_DIR}/gui/idle.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
@@ -95,6 +97,8 @@ if(PIVOT_SANITIZE)
   set_tests_properties(gui_window_smoke_under_xvfb gui_key_taps_under_xvfb gui_idle_under_xvfb
                        gui_select_and_type_under_xvfb
                        PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0:intercept_tls_get_addr=0)
+  set_tests_properties(gui_window_smoke_under_xvfb PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:intercept_tls_get_addr=0;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui_config")
 endif()
 
 # Our implementations checked against well-known reference implementations.
@@ -155,6 +159,11 @@ target_link_libraries(pivot_bench_render PRIVATE pivot_render benchmark::benchma
 target_compile_definitions(pivot_bench_render PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench_render_smoke
   COMMAND pivot_bench_render --benchmark_min_time=0.001 --benchmark_filter=CachedFrame)
+add_executable(pivot_bench_gui bench/GuiBench.cpp)
+target_link_libraries(pivot_bench_gui PRIVATE pivot_app benchmark::benchmark)
+target_compile_definitions(pivot_bench_gui PRIVATE PIVOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_gui_smoke
+  COMMAND pivot_bench_gui --benchmark_min_time=0.001 --benchmark_filter=Editor)
 
 # Command-line tests of the pivot executable.
 add_test(NAME cli_tests

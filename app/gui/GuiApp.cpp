@@ -15,10 +15,13 @@
 #include "SceneLoading.h"
 #include "VideoRecording.h"
 #include "collision/Assembly.h"
+#include "motion/MotionJson.h"
+#include "plan/PlanJson.h"
 #include "render/Palette.h"
 #include "render/RoadmapGeometry.h"
 #include "scene/SceneJson.h"
 #include "simulate/SimulationReport.h"
+#include "trace/TraceJson.h"
 
 namespace pivot::app {
 namespace {
@@ -114,6 +117,7 @@ bool GuiApp::open(const std::filesystem::path& file) {
     state_.dirty = false;
     state_.savedStamp = state_.history.stamp();
     state_.status = "opened " + file.string();
+    rememberFile(state_.recent, file);
     return true;
   } catch (const InputError& e) {
     state_.status = e.what();
@@ -142,6 +146,7 @@ bool GuiApp::save(const std::filesystem::path& file) {
     state_.dirty = false;
     state_.savedStamp = state_.history.stamp();
     state_.status = "saved " + target.string();
+    rememberFile(state_.recent, target);
     return true;
   } catch (const InputError& e) {
     state_.status = e.what();
@@ -768,6 +773,103 @@ void GuiApp::buildOverlay(render::DrawList& out) const {
         out.marker(p.x, p.y, 0.06, render::MarkerShape::Ring, 14, {0.1f, 0.1f, 0.1f, 1.0f});
       }
     }
+  }
+}
+
+void GuiApp::choose(GuiState::Choice choice) {
+  using Choice = GuiState::Choice;
+  std::error_code ec;
+  const std::filesystem::path here = state_.path.empty()
+                                         ? std::filesystem::current_path(ec)
+                                         : std::filesystem::absolute(state_.path, ec).parent_path();
+  const std::string stem = state_.path.empty() ? state_.scene.name : state_.path.stem().string();
+  FileBrowser::Request r;
+  r.folder = here;
+  r.extension = ".json";
+  switch (choice) {
+    case Choice::Open:
+      r.title = "Open scene";
+      r.confirm = "Open";
+      break;
+    case Choice::SaveAs:
+      r.title = "Save scene as";
+      r.confirm = "Save";
+      r.name = state_.path.empty() ? stem + ".json" : state_.path.filename().string();
+      break;
+    case Choice::ExportPlan:
+      r.title = "Export the plan";
+      r.confirm = "Export";
+      r.name = stem + "_plan.json";
+      break;
+    case Choice::ExportTrace:
+      r.title = "Export the trace";
+      r.confirm = "Export";
+      r.name = stem + "_trace.json";
+      break;
+    case Choice::ExportMotion:
+      r.title = "Export the motion";
+      r.confirm = "Export";
+      r.name = stem + "_motion.json";
+      break;
+    case Choice::ScreenshotFolder:
+      r.title = "Screenshot folder";
+      r.confirm = "Choose";
+      r.folder = std::filesystem::absolute(state_.screenshotFolder, ec);
+      r.folders = true;
+      break;
+    case Choice::None:
+      return;
+  }
+  state_.choosing = choice;
+  state_.browser.start(std::move(r));
+}
+
+void GuiApp::browse() {
+  using Choice = GuiState::Choice;
+  if (state_.choosing == Choice::None) return;
+  const std::optional<std::filesystem::path> file =
+      state_.browser.draw(state_.recent, state_.widgets);
+  if (state_.browser.choosing()) return;
+  const Choice what = state_.choosing;
+  state_.choosing = Choice::None;
+  if (!file) {
+    if (what == Choice::Open) state_.openRequested.reset();  // given up: nothing is opened
+    return;
+  }
+  switch (what) {
+    case Choice::Open:
+      state_.openRequested = *file;  // opened by modals(): the edits were saved or let go
+      break;
+    case Choice::SaveAs:
+      save(*file);
+      break;
+    case Choice::ScreenshotFolder:
+      state_.screenshotFolder = *file;
+      state_.status = "screenshots and videos go to " + file->string();
+      break;
+    default:
+      exportTo(what, *file);
+  }
+}
+
+void GuiApp::exportTo(GuiState::Choice what, const std::filesystem::path& file) {
+  using Choice = GuiState::Choice;
+  try {
+    if (what == Choice::ExportPlan && state_.plan) {
+      savePlan(*state_.plan, file);
+      state_.status = "exported the plan to " + file.string();
+    } else if (what == Choice::ExportTrace && !state_.events.empty()) {
+      saveTrace(state_.events, state_.header, file);
+      state_.status = "exported the trace (" + std::to_string(state_.events.size()) +
+                      " events) to " + file.string();
+    } else if (const Motion* m = currentMotion(); what == Choice::ExportMotion && m) {
+      saveMotion(*m, file);
+      state_.status = "exported the motion to " + file.string();
+    } else {
+      state_.status = "nothing to export: plan first (and make the motion for a motion)";
+    }
+  } catch (const InputError& e) {
+    state_.status = std::string("export: ") + e.what();
   }
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "BalanceChart.h"
+#include "FileBrowser.h"
 #include "PlannerJob.h"
 #include "SceneHistory.h"
 #include "collision/CollisionWorld.h"
@@ -150,6 +151,13 @@ struct GuiState {
   std::filesystem::path screenshotFolder = ".";
   int screenshots = 0;
 
+  // Choosing a file or folder, and what for.
+  enum class Choice { None, Open, SaveAs, ExportPlan, ExportTrace, ExportMotion, ScreenshotFolder };
+  Choice choosing = Choice::None;
+  FileBrowser browser;
+  /// Scenes opened or saved, most recent first (the desktop GUI keeps them between runs).
+  std::vector<std::filesystem::path> recent;
+
   /// Buttons and sliders drawn this frame, by label, for scripts.
   std::map<std::string, WidgetRect> widgets;
   /// Values scripts set on sliders by label, applied when the slider is drawn next.
@@ -204,6 +212,12 @@ class GuiApp {
   void dropSimulation();
   void takeMotionResult();
   void helpOverlay();
+  /// Starts choosing a file (or folder) for `choice` in the browser.
+  void choose(GuiState::Choice choice);
+  /// Draws the browser and acts on what it chose.
+  void browse();
+  /// Writes the plan, its trace or the motion to `file` (atomically); says so in the status.
+  void exportTo(GuiState::Choice what, const std::filesystem::path& file);
   void startVideo();
   void takeVideoResult();
   /// The motion of the current plan, if it has been made.

@@ -175,9 +175,24 @@ void GuiApp::menuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open...", "Ctrl+O")) state_.openRequested = std::filesystem::path();
+    if (ImGui::BeginMenu("Open Recent", !state_.recent.empty())) {
+      for (const std::filesystem::path& f : state_.recent)
+        if (ImGui::MenuItem(f.string().c_str())) state_.openRequested = f;
+      ImGui::EndMenu();
+    }
     if (ImGui::MenuItem("Save", "Ctrl+S", false, !state_.path.empty())) save();
-    if (ImGui::MenuItem("Save As...")) state_.status = "save as: type the file name below";
+    if (ImGui::MenuItem("Save As...")) choose(GuiState::Choice::SaveAs);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export plan...", nullptr, false, state_.plan.has_value()))
+      choose(GuiState::Choice::ExportPlan);
+    if (ImGui::MenuItem("Export trace...", nullptr, false, !state_.events.empty()))
+      choose(GuiState::Choice::ExportTrace);
+    if (ImGui::MenuItem("Export motion...", nullptr, false, currentMotion() != nullptr))
+      choose(GuiState::Choice::ExportMotion);
+    ImGui::Separator();
     if (ImGui::MenuItem("Screenshot")) state_.screenshotRequested = true;
+    if (ImGui::MenuItem("Screenshot folder...")) choose(GuiState::Choice::ScreenshotFolder);
+    ImGui::Separator();
     if (ImGui::MenuItem("Quit")) state_.quitRequested = true;
     ImGui::EndMenu();
   }
@@ -271,10 +286,16 @@ void GuiApp::scenePanel() {
   Scene& s = state_.scene;
   SceneWidget w{*this, panelEditBefore_};
   // Saving and undoing first: the fields of a selection below never move them.
-  ImGui::SetNextItemWidth(-90);
-  ImGui::InputText("##saveas", state_.saveAs.data(), state_.saveAs.size());
+  ImGui::SetNextItemWidth(-125);
+  // Enter in the field saves there, as the button does.
+  if (ImGui::InputText("##saveas", state_.saveAs.data(), state_.saveAs.size(),
+                       ImGuiInputTextFlags_EnterReturnsTrue))
+    save(std::filesystem::path(state_.saveAs.data()));
   ImGui::SameLine();
   if (button("Save As")) save(std::filesystem::path(state_.saveAs.data()));
+  ImGui::SameLine();
+  if (button("...")) choose(GuiState::Choice::SaveAs);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("choose the file in a browser");
   if (button("Save")) {
     if (state_.path.empty())
       state_.status = "save: the scene has no file yet; use Save As";
@@ -544,6 +565,13 @@ void GuiApp::plannerPanel() {
     ImGui::Text("grasp nodes %d  regrasp links %d", p.grasp_nodes, p.regrasp_links);
   }
   if (!state_.planMessage.empty()) ImGui::TextWrapped("%s", state_.planMessage.c_str());
+  ImGui::BeginDisabled(!state_.plan);
+  if (button("Export plan...")) choose(GuiState::Choice::ExportPlan);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(state_.events.empty());
+  if (button("Export trace...")) choose(GuiState::Choice::ExportTrace);
+  ImGui::EndDisabled();
   if (state_.plan && state_.plannedVersion != state_.version)
     ImGui::TextColored({0.85f, 0.5f, 0.1f, 1}, "the scene changed since: this plan is stale");
 }
@@ -633,6 +661,7 @@ void GuiApp::playbackPanel() {
                 f.grasp ? "holding the box" : "hands free");
     ImGui::Text("CoM (%.2f, %.2f, %.2f)  ZMP (%.2f, %.2f)", f.com.x(), f.com.y(), f.com.z(),
                 f.zmp.x(), f.zmp.y());
+    if (button("Export motion...")) choose(GuiState::Choice::ExportMotion);
     state_.balance = balanceWindow(*motion, state_.time, 3.0, 240);
     drawBalanceChart(state_.balance);
     bool contacts = state_.layers.has(render::Layer::Contacts);
@@ -809,6 +838,10 @@ void GuiApp::bottomBar() {
   }
   if (button("Screenshot")) state_.screenshotRequested = true;
   ImGui::SameLine();
+  if (button("Folder...")) choose(GuiState::Choice::ScreenshotFolder);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("where screenshots and videos go: %s", state_.screenshotFolder.c_str());
+  ImGui::SameLine();
   if (button(state_.perspective ? "Top view" : "Perspective")) {
     state_.perspective = !state_.perspective;
     // Close to the robot in playback, the whole room otherwise.
@@ -923,25 +956,12 @@ void GuiApp::modals() {
     } else if (state_.quitRequested && !state_.dirty) {
       state_.quit = true;
     } else if (state_.openRequested && state_.openRequested->empty()) {
-      ImGui::OpenPopup("Open scene");
+      if (state_.choosing != GuiState::Choice::Open) choose(GuiState::Choice::Open);
     } else {
       ImGui::OpenPopup("Unsaved changes");
     }
   }
-  if (ImGui::BeginPopupModal("Open scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    static char file[512] = "scenes/two_passages.json";
-    ImGui::InputText("file", file, sizeof file);
-    if (button("Open")) {
-      state_.openRequested = std::filesystem::path(file);
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (button("Cancel##open")) {
-      state_.openRequested.reset();
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-  }
+  browse();
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("%s has unsaved changes.", state_.scene.name.c_str());
     const bool canSave = !state_.path.empty();

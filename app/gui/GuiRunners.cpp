@@ -12,12 +12,14 @@
 #include <thread>
 
 #include "Command.h"
+#include "FileBrowser.h"
 #include "GuiApp.h"
 #include "GuiKeys.h"
 #include "GuiScript.h"
 #include "KeyTaps.h"
 #include "WindowEvents.h"
 #include "render/EglContext.h"
+#include "render/Gl.h"
 #include "render/GlfwWindow.h"
 #include "render/ImageCompare.h"
 #include "render/Png.h"
@@ -71,6 +73,16 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
       err << e.what() << "\n";
       status = kBadInput;
     }
+    // The recent files of earlier runs, then this one's scene; written again whenever they
+    // change, so a crash loses none.
+    const std::optional<std::filesystem::path> recentFile = recentFilesPath();
+    std::vector<std::filesystem::path> recentSaved;
+    if (app && recentFile) {
+      std::vector<std::filesystem::path> recent = loadRecentFiles(*recentFile);
+      for (auto it = app->state().recent.rbegin(); it != app->state().recent.rend(); ++it)
+        rememberFile(recent, *it);
+      app->state().recent = recent;
+    }
     using Clock = std::chrono::steady_clock;
     const auto started = Clock::now();
     auto last = started;
@@ -120,6 +132,11 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
       }
       window->swapBuffers();
       ++drawn;
+      if (recentFile && app->state().recent != recentSaved) {
+        recentSaved = app->state().recent;
+        if (!saveRecentFiles(recentSaved, *recentFile))
+          err << "pivot gui: cannot write the recent files to " << recentFile->string() << "\n";
+      }
       app->state().frameMs = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
     }
     if (app && quitAfter_s > 0.0)
@@ -131,21 +148,91 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
   return status;
 }
 
-namespace {
-
-// Synthetic input for one frame of a headless run.
-struct InputFrame {
-  Eigen::Vector2d mouse = {-1, -1};  ///< pixels; negative: outside the window
-  bool leftDown = false;
-  int key = 0;
-  bool ctrl = false, shift = false, alt = false;
+struct OffscreenGui::ImGuiSession {
+  app::ImGuiSession context;
+  bool backend = false;
+  ~ImGuiSession() {
+    if (backend) ImGui_ImplOpenGL3_Shutdown();
+  }
 };
+
+render::Status OffscreenGui::create(const std::filesystem::path& scene, render::Size size,
+                                    std::unique_ptr<OffscreenGui>& out) {
+  std::unique_ptr<OffscreenGui> gui(new OffscreenGui());
+  if (render::Status s = render::EglContext::create(size, gui->context_); !s.ok()) return s;
+  gui->imgui_ = std::make_unique<ImGuiSession>();
+  ImGuiIO& io = ImGui::GetIO();
+  // As the GLFW back end says: ImGui resizes windows from their edges only then.
+  io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
+  // The GLFW back end's key indices, so shortcuts read the same keys as in a window.
+  io.KeyMap[ImGuiKey_Tab] = keys::kTab;
+  io.KeyMap[ImGuiKey_LeftArrow] = keys::kLeft;
+  io.KeyMap[ImGuiKey_RightArrow] = keys::kRight;
+  io.KeyMap[ImGuiKey_UpArrow] = keys::kUp;
+  io.KeyMap[ImGuiKey_DownArrow] = keys::kDown;
+  io.KeyMap[ImGuiKey_PageUp] = keys::kPageUp;
+  io.KeyMap[ImGuiKey_PageDown] = keys::kPageDown;
+  io.KeyMap[ImGuiKey_Home] = keys::kHome;
+  io.KeyMap[ImGuiKey_End] = keys::kEnd;
+  io.KeyMap[ImGuiKey_Insert] = keys::kInsert;
+  io.KeyMap[ImGuiKey_Delete] = keys::kDelete;
+  io.KeyMap[ImGuiKey_Backspace] = keys::kBackspace;
+  io.KeyMap[ImGuiKey_Space] = keys::kSpace;
+  io.KeyMap[ImGuiKey_Enter] = keys::kEnter;
+  io.KeyMap[ImGuiKey_Escape] = keys::kEscape;
+  io.KeyMap[ImGuiKey_A] = keys::kA;
+  io.KeyMap[ImGuiKey_C] = keys::kC;
+  io.KeyMap[ImGuiKey_V] = keys::kV;
+  io.KeyMap[ImGuiKey_X] = keys::kX;
+  io.KeyMap[ImGuiKey_Y] = keys::kY;
+  io.KeyMap[ImGuiKey_Z] = keys::kZ;
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
+    return render::Status::failed("Dear ImGui's OpenGL 3 back end cannot start");
+  gui->imgui_->backend = true;
+  gui->app_ = std::make_unique<GuiApp>(*gui->context_, scene);
+  out = std::move(gui);
+  return render::Status::success();
+}
+
+OffscreenGui::~OffscreenGui() {
+  app_.reset();    // its GL objects, while the context is there
+  imgui_.reset();  // the back end's, and ImGui's context
+  context_.reset();
+}
+
+render::Status OffscreenGui::frame(const InputFrame& input, double dt, render::Image* picture) {
+  ImGuiIO& io = ImGui::GetIO();
+  const render::Size size = context_->size();
+  io.DisplaySize = ImVec2(static_cast<float>(size.width), static_cast<float>(size.height));
+  io.DeltaTime = static_cast<float>(dt);
+  io.MousePos = input.mouse.x() < 0 ? ImVec2(-FLT_MAX, -FLT_MAX)
+                                    : ImVec2(static_cast<float>(input.mouse.x()),
+                                             static_cast<float>(input.mouse.y()));
+  io.MouseDown[0] = input.leftDown;
+  for (bool& k : io.KeysDown) k = false;
+  if (input.key != 0) io.KeysDown[input.key] = true;
+  io.KeyCtrl = input.ctrl;
+  io.KeyShift = input.shift;
+  io.KeyAlt = input.alt;
+  if (!input.text.empty()) io.AddInputCharactersUTF8(input.text.c_str());
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  app_->buildUi(dt);
+  render::Status s = app_->drawViewport();
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (s.ok() && picture != nullptr) s = context_->readPixels(*picture);
+  glFinish();  // the frame is drawn, not only queued: what a window waits for at its swap
+  return s;
+}
+
+namespace {
 
 class HeadlessRun {
  public:
-  HeadlessRun(GuiApp& app, render::EglContext& context, const Script& script,
-              std::filesystem::path out, std::ostream& log, std::ostream& err)
-      : app_(app), context_(context), script_(script), out_(std::move(out)), log_(log), err_(err) {}
+  HeadlessRun(OffscreenGui& gui, const Script& script, std::filesystem::path out, std::ostream& log,
+              std::ostream& err)
+      : gui_(gui), app_(gui.app()), script_(script), out_(std::move(out)), log_(log), err_(err) {}
 
   int run();
 
@@ -162,8 +249,8 @@ class HeadlessRun {
     return app_.pixelOf(floor.x(), floor.y());
   }
 
+  OffscreenGui& gui_;
   GuiApp& app_;
-  render::EglContext& context_;
   const Script& script_;
   std::filesystem::path out_;
   std::ostream& log_;
@@ -173,27 +260,7 @@ class HeadlessRun {
 };
 
 bool HeadlessRun::frame(const InputFrame& input) {
-  ImGuiIO& io = ImGui::GetIO();
-  const render::Size size = context_.size();
-  io.DisplaySize = ImVec2(static_cast<float>(size.width), static_cast<float>(size.height));
-  io.DeltaTime = 1.0f / 60.0f;
-  io.MousePos = input.mouse.x() < 0 ? ImVec2(-FLT_MAX, -FLT_MAX)
-                                    : ImVec2(static_cast<float>(input.mouse.x()),
-                                             static_cast<float>(input.mouse.y()));
-  io.MouseDown[0] = input.leftDown;
-  for (bool& k : io.KeysDown) k = false;
-  if (input.key != 0) io.KeysDown[input.key] = true;
-  io.KeyCtrl = input.ctrl;
-  io.KeyShift = input.shift;
-  io.KeyAlt = input.alt;
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui::NewFrame();
-  app_.buildUi(1.0 / 60.0);
-  render::Status s = app_.drawViewport();
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (s.ok()) s = context_.readPixels(lastPicture_);
-  if (!s.ok()) {
+  if (render::Status s = gui_.frame(input, 1.0 / 60.0, &lastPicture_); !s.ok()) {
     err_ << "pivot gui: " << s.message << "\n";
     return false;
   }
@@ -266,6 +333,12 @@ int HeadlessRun::run() {
         app_.state().scriptedValues[a.text] = a.value;
         if (!frames({rest, rest})) return 1;
         break;
+      case ScriptAction::Kind::Type: {
+        InputFrame typed = rest;
+        typed.text = a.text;
+        if (!frames({typed, rest})) return 1;
+        break;
+      }
       case ScriptAction::Kind::Key: {
         const KeyChord chord = *parseKeyChord(a.text);
         InputFrame f = rest;
@@ -435,6 +508,23 @@ int HeadlessRun::expect(const ScriptAction& a) {
       return fail(a, drawn ? "the CoM and ZMP chart is drawn"
                            : "no CoM and ZMP chart around the playback time");
   }
+  if (auto b = r.find("browser")) {
+    // false: no file browser is open; a title: that one is.
+    const bool open = s.browser.choosing();
+    if (b->value().is_boolean() ? b->boolean() != open : !open || s.browser.title() != b->string())
+      return fail(a, open ? "the file browser \"" + s.browser.title() + "\" is open"
+                          : "no file browser is open");
+  }
+  if (auto n = r.find("recent")) {
+    if (n->integer() != static_cast<std::int64_t>(s.recent.size()))
+      return fail(a, "there are " + std::to_string(s.recent.size()) + " recent files");
+  }
+  if (auto f = r.find("file_exists")) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(f->string(), ec) ||
+        std::filesystem::file_size(f->string(), ec) == 0)
+      return fail(a, "no file " + f->string() + " was written");
+  }
   if (auto p = r.find("plan_drawn"))
     if (p->boolean() != s.planDrawn)
       return fail(a, std::string("the plan is ") + (s.planDrawn ? "" : "not ") + "drawn");
@@ -490,57 +580,20 @@ int runHeadlessGui(const std::filesystem::path& scene, const std::filesystem::pa
     err << e.what() << "\n";
     return kBadInput;
   }
-  std::unique_ptr<render::EglContext> context;
-  if (render::Status s = render::EglContext::create(size, context); !s.ok()) {
-    err << "pivot gui: " << s.message << "\n";
-    return s.code == render::Status::Code::NoDisplay ? kNoDisplay : kBadInput;
-  }
-  ImGuiSession session;
-  ImGuiIO& io = ImGui::GetIO();
-  // As the GLFW back end says: ImGui resizes windows from their edges only then.
-  io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
-  // The GLFW back end's key indices, so shortcuts read the same keys as in a window.
-  io.KeyMap[ImGuiKey_Tab] = keys::kTab;
-  io.KeyMap[ImGuiKey_LeftArrow] = keys::kLeft;
-  io.KeyMap[ImGuiKey_RightArrow] = keys::kRight;
-  io.KeyMap[ImGuiKey_UpArrow] = keys::kUp;
-  io.KeyMap[ImGuiKey_DownArrow] = keys::kDown;
-  io.KeyMap[ImGuiKey_PageUp] = keys::kPageUp;
-  io.KeyMap[ImGuiKey_PageDown] = keys::kPageDown;
-  io.KeyMap[ImGuiKey_Home] = keys::kHome;
-  io.KeyMap[ImGuiKey_End] = keys::kEnd;
-  io.KeyMap[ImGuiKey_Insert] = keys::kInsert;
-  io.KeyMap[ImGuiKey_Delete] = keys::kDelete;
-  io.KeyMap[ImGuiKey_Backspace] = keys::kBackspace;
-  io.KeyMap[ImGuiKey_Space] = keys::kSpace;
-  io.KeyMap[ImGuiKey_Enter] = keys::kEnter;
-  io.KeyMap[ImGuiKey_Escape] = keys::kEscape;
-  io.KeyMap[ImGuiKey_A] = keys::kA;
-  io.KeyMap[ImGuiKey_C] = keys::kC;
-  io.KeyMap[ImGuiKey_V] = keys::kV;
-  io.KeyMap[ImGuiKey_X] = keys::kX;
-  io.KeyMap[ImGuiKey_Y] = keys::kY;
-  io.KeyMap[ImGuiKey_Z] = keys::kZ;
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
-    err << "pivot gui: Dear ImGui's OpenGL 3 back end cannot start\n";
+  std::unique_ptr<OffscreenGui> gui;
+  try {
+    if (render::Status s = OffscreenGui::create(scene, size, gui); !s.ok()) {
+      err << "pivot gui: " << s.message << "\n";
+      return s.code == render::Status::Code::NoDisplay ? kNoDisplay : kBadInput;
+    }
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
     return kBadInput;
   }
-  int code = 0;
-  {
-    std::unique_ptr<GuiApp> app;
-    try {
-      app = std::make_unique<GuiApp>(*context, scene);
-    } catch (const InputError& e) {
-      err << e.what() << "\n";
-      code = kBadInput;
-    }
-    if (app) {
-      app->state().screenshotFolder = out;
-      code = HeadlessRun(*app, *context, script, out, log, err).run();
-    }
-  }
-  ImGui_ImplOpenGL3_Shutdown();
-  return code;
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);  // snapshots, screenshots and saves go there
+  gui->app().state().screenshotFolder = out;
+  return HeadlessRun(*gui, script, out, log, err).run();
 }
 
 }  // namespace pivot::app

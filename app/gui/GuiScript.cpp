@@ -84,6 +84,9 @@ Script loadScript(const std::filesystem::path& file) {
       s.kind = ScriptAction::Kind::Set;
       s.text = a.at("label").string();
       s.value = a.at("value").number();
+    } else if (kind == "type") {
+      s.kind = ScriptAction::Kind::Type;
+      s.text = a.at("text").string();
     } else if (kind == "key") {
       s.kind = ScriptAction::Kind::Key;
       s.text = a.at("key").string();
@@ -112,7 +115,7 @@ Script loadScript(const std::filesystem::path& file) {
       s.expect = a.value();
     } else {
       a.at("do").fail("unknown action \"" + kind +
-                      "\", expected open, press, drag, click, set, key, wait, wait_planner, "
+                      "\", expected open, press, drag, click, set, type, key, wait, wait_planner, "
                       "wait_motion, wait_simulation, wait_video, snapshot, save or expect");
     }
     script.actions.push_back(std::move(s));

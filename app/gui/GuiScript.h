@@ -27,11 +27,12 @@ struct ScriptAction {
     WaitSimulation,
     Snapshot,
     Save,
+    Type,
     Expect
   };
   Kind kind = Kind::Wait;
   std::string where;  ///< "actions[3]", for messages
-  std::string text;   ///< open/save: file; press/set: label; key: "ctrl+z"; snapshot: name
+  std::string text;   ///< open/save: file; press/set: label; key: "ctrl+z"; snapshot: name; type
   Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();  ///< floor, m
   bool pixels = false;  ///< drag: `from` and `to` are window pixels, not floor points
   double value = 0.0;   ///< set: the value; wait: frames; wait_planner: timeout, s

@@ -24,6 +24,9 @@ constexpr Shortcut kShortcuts[] = {
     {"wheel", "viewport", "zoom about the mouse (perspective: nearer, farther)"},
     {"right or middle drag", "viewport", "pan (perspective: orbit)"},
     {"left drag on its right edge", "left panel", "make it wider or narrower"},
+    {"Enter", "file browser, Save As field", "choose the file named (save there)"},
+    {"Escape", "file browser", "give up: nothing is opened or written"},
+    {"double click a file", "file browser", "choose it"},
 };
 
 }  // namespace

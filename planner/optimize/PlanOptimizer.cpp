@@ -585,13 +585,6 @@ class Optimizer {
 
 }  // namespace
 
-PlanLengths planLengths(const Plan& plan) {
-  PlanLengths out;
-  for (const PlanSegment& seg : plan.segments)
-    (seg.type == PlanSegment::Type::Transfer ? out.box_m : out.walk_m) += segmentLength(seg, 0.0);
-  return out;
-}
-
 double planLength(const Plan& plan) {
   return planLengths(plan).total();
 }

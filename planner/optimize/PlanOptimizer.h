@@ -36,15 +36,7 @@ struct OptimizeReport {
   bool kept_original = false;   ///< the optimized plan failed validation and was discarded
 };
 
-/// A plan's path length, Pivot's one "length" of a plan: how far the box's supporting edge
-/// travels during transfers (the box path) plus how far the robot walks during transits (the
-/// walks), both measured between samples, m.
-struct PlanLengths {
-  double box_m = 0.0;
-  double walk_m = 0.0;
-  double total() const { return box_m + walk_m; }
-};
-PlanLengths planLengths(const Plan& plan);
+/// planLengths(plan).total(): what the optimizer shortens and reports.
 double planLength(const Plan& plan);
 
 /// Path optimization (paper VI): merges regrasps that change nothing; removes a regrasp where

@@ -46,4 +46,14 @@ struct Plan {
   int regrasps() const;
 };
 
+/// A plan's length, Pivot's one "length" of a plan: how far the box's centre travels while it
+/// is carried (the box path) plus how far the robot walks alone (the walks), m, summed between
+/// samples. `pivot plan`, `pivot validate`, `pivot bench`, the stats and the GUI all give it.
+struct PlanLengths {
+  double box_m = 0.0;
+  double walk_m = 0.0;
+  double total() const { return box_m + walk_m; }
+};
+PlanLengths planLengths(const Plan& plan);
+
 }  // namespace pivot

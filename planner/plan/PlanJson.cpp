@@ -27,12 +27,6 @@ const char* statusName(PlanStatus status) {
   return "failed";
 }
 
-int Plan::regrasps() const {
-  int n = 0;
-  for (const PlanSegment& s : segments) n += s.type == PlanSegment::Type::Transit ? 1 : 0;
-  return n;
-}
-
 Plan loadPlan(const std::filesystem::path& file) {
   return parsePlan(parseJsonFile(file), file.string());
 }

@@ -34,7 +34,7 @@ struct PlanReport {
   int transfers = 0;
   int transits = 0;
   int samples = 0;
-  double object_path_m = 0.0;  ///< distance the box's centre travels
+  double object_path_m = 0.0;  ///< distance the box's centre travels: planLengths().box_m
   double walk_m = 0.0;         ///< distance the robot walks alone
 
   bool valid() const { return !violation; }

@@ -5,6 +5,7 @@ set -euo pipefail
 pivot=$1
 src=$2
 tmp=$(mktemp -d)
+export XDG_CONFIG_HOME="$tmp/config"  # the recent files, kept out of the home folder
 trap 'rm -rf "$tmp"' EXIT
 {
   printf '{"format": "pivot-scene/1", "name": "posts", "bounds": [0, 0, 155, 155],'

@@ -5,6 +5,9 @@
 set -euo pipefail
 pivot=$1
 src=$2
+XDG_CONFIG_HOME=$(mktemp -d)  # the recent files, kept out of the home folder
+export XDG_CONFIG_HOME
+trap 'rm -rf "$XDG_CONFIG_HOME"' EXIT
 out=$("$pivot" gui --quit-after 4 "$src/scenes/one_passage.json" 2>&1 >/dev/null)
 frames=$(printf '%s\n' "$out" | sed -n 's/^pivot gui: drew \([0-9]*\) frames in .*/\1/p')
 [ -n "$frames" ] || { echo "FAIL: no frame count in: $out" >&2; exit 1; }

@@ -6,6 +6,7 @@ set -euo pipefail
 pivot=$1
 src=$2
 tmp=$(mktemp -d)
+export XDG_CONFIG_HOME="$tmp/config"  # the recent files, kept out of the home folder
 trap 'kill "$gui" 2>/dev/null || true; rm -rf "$tmp"' EXIT
 printf '{"format": "pivot-scene/1", "name": "taps", "bounds": [0, 0, 8, 5],
   "object": {"size": [0.5, 0.5, 0.7]}, "robot": {"model": "%s/assets/hrp2/hrp2.urdf"},
