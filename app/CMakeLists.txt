@@ -23,6 +23,7 @@ add_library(pivot_app STATIC
   gui/PlannerJob.cpp
   gui/SceneHistory.cpp
   gui/Shortcuts.cpp
+  gui/TraceTimeline.cpp
   gui/WindowEvents.cpp
   commands/MotionCommand.cpp
   commands/PlanCommand.cpp

@@ -65,7 +65,7 @@ add_test(NAME window_tests_under_xvfb
 # The GUI: scripted runs offscreen (EGL), and the real window under Xvfb.
 foreach(script edit_drag_save undo_redo debugger cancel motion_playback plan_invalid_scene
                open_clears saved_state video help_overlay simulate panel_resize
-               debugger_views browser)
+               debugger_views browser timeline motion_cancel)
   add_test(NAME gui_script_${script}
     COMMAND $<TARGET_FILE:pivot> gui --headless --size 1024x700
             --script ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.json

@@ -74,7 +74,10 @@ GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scen
 GuiApp::~GuiApp() {
   state_.job.cancel();
   state_.job.join();
-  if (state_.motionJob.valid()) state_.motionJob.wait();
+  if (state_.motionJob.valid()) {
+    *state_.motionStop = true;  // closing the window does not wait for the whole motion
+    state_.motionJob.wait();
+  }
   if (state_.simulationJob.valid()) {
     *state_.simulationStop = true;
     state_.simulationJob.wait();
@@ -250,6 +253,7 @@ void GuiApp::takePlannerResult() {
   state_.events = std::move(r->events);
   state_.header = r->header;
   state_.cursor = std::make_unique<TraceCursor>(state_.events, state_.header.grasps);
+  state_.timeline.reset(state_.events);
   state_.cursor->seek(state_.events.size());
   state_.picked.reset();
   state_.hovered.reset();
@@ -280,23 +284,30 @@ void GuiApp::takePlannerResult() {
 
 void GuiApp::startMotion() {
   if (!state_.plan || !robot_ || state_.motionJob.valid()) return;
-  state_.motionMessage = "making the whole-body motion...";
+  state_.motionMessage.clear();  // the panel shows the progress meanwhile
   state_.motionPlanVersion = state_.planVersion;
+  *state_.motionPercent = 0;
+  *state_.motionStop = false;
   // The worker gets copies and its own collision world: the editor may change the scene.
-  state_.motionJob = std::async(std::launch::async,
-                                [scene = state_.scene, plan = *state_.plan, model = *robot_]() {
-                                  try {
-                                    const CollisionWorld world(scene);
-                                    // Shown with its touching links in red, not refused.
-                                    MotionSettings settings;
-                                    settings.checks.link_contacts_fail = false;
-                                    return generateMotion(scene, plan, model, world, settings);
-                                  } catch (const std::exception& e) {
-                                    MotionResult r;
-                                    r.message = e.what();
-                                    return r;
-                                  }
-                                });
+  state_.motionJob =
+      std::async(std::launch::async, [scene = state_.scene, plan = *state_.plan, model = *robot_,
+                                      percent = state_.motionPercent, stop = state_.motionStop]() {
+        try {
+          const CollisionWorld world(scene);
+          // Shown with its touching links in red, not refused.
+          MotionSettings settings;
+          settings.checks.link_contacts_fail = false;
+          const auto progress = [&](double done) {
+            *percent = static_cast<int>(100.0 * done);
+            return !*stop;
+          };
+          return generateMotion(scene, plan, model, world, settings, progress);
+        } catch (const std::exception& e) {
+          MotionResult r;
+          r.message = e.what();
+          return r;
+        }
+      });
 }
 
 void GuiApp::startSimulation() {
@@ -406,6 +417,11 @@ void GuiApp::takeMotionResult() {
   MotionResult r = state_.motionJob.get();
   if (state_.motionPlanVersion != state_.planVersion) return;  // made for a plan since replaced
   dropSimulation();
+  if (r.stopped) {
+    state_.motion.reset();
+    state_.motionMessage = "motion cancelled (" + clockTime() + ")";
+    return;
+  }
   if (!r.ok) {
     state_.motion.reset();
     state_.motionMessage = "cannot make the motion: " + r.message;

@@ -15,6 +15,7 @@
 #include "FileBrowser.h"
 #include "PlannerJob.h"
 #include "SceneHistory.h"
+#include "TraceTimeline.h"
 #include "collision/CollisionWorld.h"
 #include "collision/SceneCheck.h"
 #include "motion/MotionGenerator.h"
@@ -37,7 +38,7 @@ namespace pivot::app {
 /// the viewport in between.
 inline constexpr float kGuiPanelDefaultWidth = 390.0f;
 inline constexpr float kGuiPanelMinWidth = 300.0f;
-inline constexpr float kGuiBottomHeight = 118.0f;
+inline constexpr float kGuiBottomHeight = 136.0f;
 
 /// What the left panel shows, and so what the viewport and the bottom bar are for.
 enum class GuiMode { Edit, Plan, Debug, Playback, Stats };
@@ -89,11 +90,14 @@ struct GuiState {
     bool operator==(const NodeRef&) const = default;
   };
   std::optional<NodeRef> hovered, picked;
+  TraceTimeline timeline;  ///< the bottom bar's zoomable bar over the trace
 
   // Whole-body motion of the plan, made on request on a worker thread.
   std::optional<Motion> motion;
   std::uint64_t motionPlanVersion = 0;  ///< the plan it was made from
   std::future<MotionResult> motionJob;
+  std::shared_ptr<std::atomic<int>> motionPercent = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<bool>> motionStop = std::make_shared<std::atomic<bool>>(false);
   std::string motionMessage;
 
   // The motion executed in MuJoCo (pivot simulate), on request on a worker thread; shown

@@ -647,7 +647,9 @@ void GuiApp::playbackPanel() {
   const Motion* motion = currentMotion();
   if (!motion) {
     if (state_.motionJob.valid()) {
-      ImGui::TextUnformatted("making the whole-body motion...");
+      ImGui::Text("making the whole-body motion... %d %%", state_.motionPercent->load());
+      ImGui::SameLine();
+      if (button("Cancel motion")) *state_.motionStop = true;
     } else if (robot_) {
       if (button("Make whole-body motion")) startMotion();
     } else {
@@ -857,15 +859,84 @@ void GuiApp::bottomBar() {
   ImGui::End();
 }
 
+namespace {
+
+ImU32 phaseColour(Phase p) {
+  switch (p) {
+    case Phase::Walk:
+      return IM_COL32(196, 226, 190, 255);
+    case Phase::Visibility:
+      return IM_COL32(188, 212, 238, 255);
+    case Phase::Seeding:
+      return IM_COL32(238, 228, 176, 255);
+    case Phase::Diffusion:
+      return IM_COL32(242, 206, 170, 255);
+    case Phase::Optimization:
+      return IM_COL32(222, 198, 236, 255);
+    case Phase::Done:
+      break;
+  }
+  return IM_COL32(215, 215, 215, 255);
+}
+
+}  // namespace
+
 void GuiApp::timeline() {
   if (!state_.cursor) {
     ImGui::TextDisabled("no trace yet");
     return;
   }
-  int step = static_cast<int>(state_.cursor->count());
-  ImGui::SetNextItemWidth(-1);
-  if (sliderInt("Step", step, 0, static_cast<int>(state_.events.size())))
-    seek(static_cast<std::size_t>(step));
+  TraceTimeline& tl = state_.timeline;
+  // A script sets "Step" as it would a slider.
+  if (auto it = state_.scriptedValues.find("Step"); it != state_.scriptedValues.end()) {
+    seek(static_cast<std::size_t>(std::clamp(it->second, 0.0, double(state_.events.size()))));
+    state_.scriptedValues.erase(it);
+  }
+  tl.follow(state_.cursor->count());
+
+  // The bar: phases as bands, regrasp links as ticks, solutions tall, the present a line.
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float w = std::max(ImGui::GetContentRegionAvail().x, 50.0f), h = 20.0f;
+  ImGui::InvisibleButton("timeline", {w, h});
+  state_.widgets["timeline"] = {at.x, at.y, at.x + w, at.y + h};
+  const auto xOf = [&](std::size_t count) {
+    return at.x + w * static_cast<float>(std::clamp(tl.fractionOf(count), 0.0, 1.0));
+  };
+  const double u = (io.MousePos.x - at.x) / w;
+  if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) seek(tl.countAt(u));
+  if (ImGui::IsItemHovered()) {
+    if (io.MouseWheel != 0.0f) tl.zoom(std::pow(0.8, io.MouseWheel), tl.countAt(u));
+    const std::size_t c = tl.countAt(u);
+    if (c > 0 && c <= state_.events.size())
+      ImGui::SetTooltip("event %zu: %s", c, describeEvent(state_.events[c - 1]).c_str());
+  }
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(at, {at.x + w, at.y + h}, IM_COL32(235, 235, 235, 255));
+  for (std::size_t i = 0; i < tl.marks.size(); ++i) {
+    const TraceTimeline::Mark& m = tl.marks[i];
+    if (m.type != TraceEvent::Type::Phase) continue;
+    std::size_t next = tl.events;
+    for (std::size_t j = i + 1; j < tl.marks.size(); ++j)
+      if (tl.marks[j].type == TraceEvent::Type::Phase) {
+        next = tl.marks[j].event - 1;
+        break;
+      }
+    if (next < tl.from || m.event - 1 > tl.to) continue;
+    draw->AddRectFilled({xOf(m.event - 1), at.y}, {xOf(next), at.y + h}, phaseColour(m.phase));
+  }
+  for (const TraceTimeline::Mark& m : tl.marks) {
+    if (m.event < tl.from || m.event > tl.to) continue;
+    const float x = xOf(m.event);
+    if (m.type == TraceEvent::Type::Regrasp)
+      draw->AddLine({x, at.y + h * 0.55f}, {x, at.y + h}, IM_COL32(200, 40, 40, 200));
+    else if (m.type == TraceEvent::Type::Solution)
+      draw->AddLine({x, at.y}, {x, at.y + h}, IM_COL32(20, 120, 20, 255), 2.0f);
+  }
+  const float now = xOf(state_.cursor->count());
+  draw->AddLine({now, at.y - 2}, {now, at.y + h + 2}, IM_COL32(20, 20, 20, 255), 2.0f);
+  draw->AddRect(at, {at.x + w, at.y + h}, IM_COL32(150, 150, 150, 255));
+
   if (button("|<")) seek(0);
   ImGui::SameLine();
   if (button("<")) seek(state_.cursor->count() > 0 ? state_.cursor->count() - 1 : 0);
@@ -873,12 +944,23 @@ void GuiApp::timeline() {
   if (button(">")) seek(state_.cursor->count() + 1);
   ImGui::SameLine();
   if (button(">|")) seek(state_.events.size());
+  ImGui::SameLine();
+  if (button("zoom in")) tl.zoom(0.25, state_.cursor->count());
+  ImGui::SameLine();
+  if (button("zoom out")) tl.zoom(4.0, state_.cursor->count());
+  ImGui::SameLine();
+  if (button("whole")) tl.zoom(1e12, 0);
+  ImGui::SameLine();
+  ImGui::TextDisabled("event %zu of %zu; shown %zu to %zu", state_.cursor->count(),
+                      state_.events.size(), tl.from, tl.to);
   const std::pair<const char*, EventFilter> jumps[] = {{"phase", EventFilter::Phase},
                                                        {"critical", EventFilter::Critical},
-                                                       {"regrasp link", EventFilter::Regrasp},
+                                                       {"regrasp", EventFilter::Regrasp},
                                                        {"solution", EventFilter::Solution}};
+  bool first = true;
   for (const auto& [name, filter] : jumps) {
-    ImGui::SameLine();
+    if (!first) ImGui::SameLine();
+    first = false;
     const std::string back = std::string("< ") + name, forward = std::string(name) + " >";
     if (button(back.c_str())) state_.cursor->previous(filter);
     ImGui::SameLine();

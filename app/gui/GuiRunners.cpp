@@ -488,6 +488,11 @@ int HeadlessRun::expect(const ScriptAction& a) {
     if (s.videoMessage.find(v->string()) == std::string::npos)
       return fail(a, "the video line says \"" + s.videoMessage + "\"");
   }
+  if (auto v = r.find("motion_message")) {
+    const std::string text = v->string();
+    if (text.empty() ? !s.motionMessage.empty() : s.motionMessage.find(text) == std::string::npos)
+      return fail(a, "the motion line says \"" + s.motionMessage + "\"");
+  }
   if (auto v = r.find("simulation_message")) {
     const std::string text = v->string();
     if (text.empty() ? !s.simulationMessage.empty()
@@ -532,6 +537,19 @@ int HeadlessRun::expect(const ScriptAction& a) {
     if (w->boolean() != s.walkDrawn)
       return fail(a,
                   std::string("the walking roadmap is ") + (s.walkDrawn ? "" : "not ") + "drawn");
+  if (auto t = r.find("timeline_shown")) {
+    // How many events the timeline's bar spans, within [lo, hi].
+    const double shown = static_cast<double>(s.timeline.to - s.timeline.from);
+    if (shown < t->at(std::size_t{0}).number() || shown > t->at(std::size_t{1}).number())
+      return fail(a, "the timeline shows " + std::to_string(s.timeline.to - s.timeline.from) +
+                         " events (" + std::to_string(s.timeline.from) + " to " +
+                         std::to_string(s.timeline.to) + ")");
+  }
+  if (auto t = r.find("step")) {
+    const double count = s.cursor ? static_cast<double>(s.cursor->count()) : -1.0;
+    if (count < t->at(std::size_t{0}).number() || count > t->at(std::size_t{1}).number())
+      return fail(a, "the debugger is at event " + std::to_string(count));
+  }
   if (auto w = r.find("panel_width")) {
     const double lo = w->at(std::size_t{0}).number(), hi = w->at(std::size_t{1}).number();
     if (s.panelWidth < lo || s.panelWidth > hi)

@@ -22,6 +22,8 @@ constexpr Shortcut kShortcuts[] = {
     {"click a node", "Debug", "pick it: its pose, kind, component and edges in the panel"},
     {"Space", "Playback", "play or pause"},
     {"wheel", "viewport", "zoom about the mouse (perspective: nearer, farther)"},
+    {"wheel over the timeline", "Debug", "zoom the timeline about the mouse"},
+    {"click or drag on the timeline", "Debug", "go to the event there"},
     {"right or middle drag", "viewport", "pan (perspective: orbit)"},
     {"left drag on its right edge", "left panel", "make it wider or narrower"},
     {"Enter", "file browser, Save As field", "choose the file named (save there)"},

@@ -367,7 +367,8 @@ HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings
 }
 
 MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotModel& model,
-                            const CollisionWorld& world, const MotionSettings& settings) {
+                            const CollisionWorld& world, const MotionSettings& settings,
+                            const MotionProgress& progress) {
   const auto clockStart = std::chrono::steady_clock::now();
   MotionResult result;
   const FootstepSettings& fs = settings.footsteps;
@@ -485,6 +486,11 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   const std::array<int, 2> wrists = {model.linkIndex("LARM_LINK5"), model.linkIndex("RARM_LINK5")};
   const std::array<int, 2> knees = {model.linkIndex("LLEG_LINK3"), model.linkIndex("RLEG_LINK3")};
   for (int i = 0; i < frameCount; ++i) {
+    // The frames are most of the work; the checks after them the rest.
+    if (progress && i % 100 == 0 && !progress(0.9 * i / frameCount)) {
+      result.stopped = true;
+      return failed(-1, "stopped");
+    }
     const double t = i * settings.dt;
     while (cursor + 1 < intervals.size() && t >= intervals[cursor].t1) ++cursor;
     const Interval& in = intervals[cursor];
@@ -645,6 +651,10 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
                                                      presses[i]->force, settings.zmp.gravity)
                                       : zmp[i];
 
+  if (progress && !progress(0.9)) {
+    result.stopped = true;
+    return failed(-1, "stopped");
+  }
   result.checks = checkMotion(scene, world, model, motion, settings.checks);
   MotionSummary& summary = motion.summary;
   summary.duration_s = motion.frames.back().t;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -86,6 +87,7 @@ struct MotionResult {
   int failed_segment = -1;  ///< -1 when the plan as a whole is refused
   /// The frames made, checked when ok; empty or partial when not.
   Motion motion;
+  bool stopped = false;  ///< the progress callback asked to stop
   /// The checks' figures, when the frames were all made.
   MotionCheckReport checks;
 };
@@ -109,7 +111,10 @@ HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings
 /// the box grasped again; the CoM from ZMP preview control and every frame from the
 /// prioritized IK. The result is checked (MotionCheck) and refused if any check fails.
 /// `model` must be HRP-2-like (halfSittingPose, sole and hand frames).
+/// Told now and then how much of the work is done (0 to 1); returning false stops it.
+using MotionProgress = std::function<bool(double done)>;
 MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotModel& model,
-                            const CollisionWorld& world, const MotionSettings& settings = {});
+                            const CollisionWorld& world, const MotionSettings& settings = {},
+                            const MotionProgress& progress = {});
 
 }  // namespace pivot
