@@ -20,7 +20,8 @@ TopCamera TopCamera::frame(const Bounds& bounds, Size viewport, double margin, I
   if (!(c.metersPerPixel > 0.0)) c.metersPerPixel = 1.0;
   // The bounds' centre lands in the middle of the free part.
   c.centerX = (bounds.xmin + bounds.xmax) / 2.0 + (right - left) / 2.0 * c.metersPerPixel;
-  c.centerY = (bounds.ymin + bounds.ymax) / 2.0 - (top - bottom) / 2.0 * c.metersPerPixel;
+  // (Rows grow downwards: a taller bottom inset moves the bounds up the picture.)
+  c.centerY = (bounds.ymin + bounds.ymax) / 2.0 + (top - bottom) / 2.0 * c.metersPerPixel;
   return c;
 }
 

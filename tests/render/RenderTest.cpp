@@ -98,6 +98,23 @@ TEST(TopCamera, FramesTheBoundsWithAMarginKeepingTheAspect) {
   EXPECT_NEAR(c.worldY(c.pixelY(5.5)), 5.5, 1e-9);
 }
 
+TEST(TopCamera, CentresTheBoundsInWhatTheInsetsLeaveFree) {
+  const Bounds b{0.0, 0.0, 10.0, 5.0};
+  // The GUI's layout: a panel on the left, a menu above, a bar below.
+  const Insets in{390, 0, 20, 136};
+  const TopCamera c = TopCamera::frame(b, {1600, 1000}, 0.05, in);
+  EXPECT_NEAR(c.pixelX(5.0), (390 + 1600) / 2.0, 1e-9);
+  EXPECT_NEAR(c.pixelY(2.5), (20 + 1000 - 136) / 2.0, 1e-9);
+  // Every corner of the bounds is inside the free part.
+  for (const double x : {b.xmin, b.xmax})
+    for (const double y : {b.ymin, b.ymax}) {
+      EXPECT_GE(c.pixelX(x), 390);
+      EXPECT_LE(c.pixelX(x), 1600);
+      EXPECT_GE(c.pixelY(y), 20);
+      EXPECT_LE(c.pixelY(y), 1000 - 136);
+    }
+}
+
 TEST(EglContext, OpensHeadlessWithMultisampling) {
   std::unique_ptr<EglContext> context;
   const Status s = EglContext::create({64, 32}, context);
