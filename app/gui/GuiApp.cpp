@@ -235,11 +235,23 @@ void GuiApp::startPlanning() {
   state_.settings.time_limit_s = state_.scene.planner.time_limit_s;
   const RegraspSettings& settings = state_.settings;
   state_.plannedVersion = state_.version;
+  state_.liveEvents.clear();
+  state_.liveCursor = std::make_unique<TraceCursor>(state_.liveEvents,
+                                                    static_cast<int>(state_.scene.grasps.size()));
   state_.job.start(state_.scene, settings);
   state_.planMessage = "planning...";
 }
 
 void GuiApp::takePlannerResult() {
+  if (state_.liveCursor) {
+    std::vector<TraceEvent> more = state_.job.takeLiveEvents();
+    state_.liveEvents.insert(state_.liveEvents.end(), more.begin(), more.end());
+    try {
+      state_.liveCursor->seek(state_.liveEvents.size());
+    } catch (const std::invalid_argument&) {
+      state_.liveCursor.reset();  // a trace that does not replay: shown when it is done
+    }
+  }
   std::optional<PlannerResult> r = state_.job.take();
   if (!r) return;
   if (!r->error.empty()) {
@@ -479,11 +491,10 @@ Eigen::Vector2d GuiApp::pixelOf(double x, double y) const {
   return {(c.x() / c.w() + 1.0) / 2.0 * v.width, (1.0 - c.y() / c.w()) / 2.0 * v.height};
 }
 
-render::LayerSet GuiApp::debuggerLayers() const {
+render::LayerSet GuiApp::roadmapLayers(const RoadmapState& roadmaps) const {
   render::LayerSet layers = state_.layers;
   // The walking roadmap is all there is to see while it is being built.
-  if (state_.cursor && state_.cursor->state().phase == Phase::Walk)
-    layers.set(render::Layer::Walk, true);
+  if (roadmaps.phase == Phase::Walk) layers.set(render::Layer::Walk, true);
   return layers;
 }
 
@@ -497,7 +508,7 @@ std::optional<GuiState::NodeRef> GuiApp::nodeNear(double px, double py) const {
   for (int g = 0; g < static_cast<int>(rs.grasps.size()); ++g)
     refs.push_back({RoadmapRef::Kind::Grasp, g});
   for (const RoadmapRef& ref : refs) {
-    if (!debuggerLayers().showsRoadmap(ref)) continue;
+    if (!roadmapLayers(rs).showsRoadmap(ref)) continue;
     const render::RoadmapGeometry where(state_.scene, ref, state_.header.turning_radius);
     const Roadmap& r = rs.roadmap(ref);
     for (int i = 0; i < r.nodeCount(); ++i) {
@@ -650,10 +661,16 @@ render::Status GuiApp::drawViewport() {
   f.layers = state_.layers;
   if (state_.world) f.footprints = &state_.world->footprints();
   f.legendTop = insets().top;
-  if (debugging) {
+  if (state_.job.running() && state_.liveCursor && state_.mode != GuiMode::Playback) {
+    // Planning: the roadmaps as far as the planner has streamed them.
+    f.roadmaps = &state_.liveCursor->state();
+    f.turningRadius = state_.scene.planner.turning_radius;
+    f.layers = roadmapLayers(state_.liveCursor->state());
+    f.plan = nullptr;
+  } else if (debugging) {
     f.roadmaps = &state_.cursor->state();
     f.turningRadius = state_.header.turning_radius;
-    f.layers = debuggerLayers();
+    f.layers = roadmapLayers(state_.cursor->state());
   }
   state_.planDrawn = f.plan != nullptr && f.layers.has(render::Layer::Plan);
   state_.walkDrawn = f.roadmaps != nullptr && f.layers.has(render::Layer::Walk);

@@ -80,6 +80,9 @@ struct GuiState {
   std::vector<TraceEvent> events;
   TraceHeader header;
   std::string planMessage;  ///< the latest run's outcome in words
+  /// The running planner's roadmaps as they grow, from the events it streams.
+  std::vector<TraceEvent> liveEvents;
+  std::unique_ptr<TraceCursor> liveCursor;
 
   // Debugger.
   std::unique_ptr<TraceCursor> cursor;
@@ -246,8 +249,9 @@ class GuiApp {
   bool sliderDouble(const char* label, double& value, double lo, double hi, const char* format);
   void seek(std::size_t count);
   std::optional<GuiState::NodeRef> nodeNear(double px, double py) const;
-  /// The layers the debugger draws: the user's, with the walking roadmap during its phase.
-  render::LayerSet debuggerLayers() const;
+  /// The layers roadmaps are drawn with: the user's, with the walking roadmap while it is
+  /// being built.
+  render::LayerSet roadmapLayers(const RoadmapState& roadmaps) const;
   render::CameraView cameraView() const;
   render::Insets insets() const;
   void buildOverlay(render::DrawList& out) const;

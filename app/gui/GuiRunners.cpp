@@ -530,6 +530,17 @@ int HeadlessRun::expect(const ScriptAction& a) {
         std::filesystem::file_size(f->string(), ec) == 0)
       return fail(a, "no file " + f->string() + " was written");
   }
+  if (auto l = r.find("live_trace")) {
+    // The events the planner streamed while it ran are the start of the trace it left.
+    const auto& live = s.liveEvents;
+    const bool prefix = !live.empty() && live.size() <= s.events.size() &&
+                        live.back().type == s.events[live.size() - 1].type &&
+                        live.back().id == s.events[live.size() - 1].id;
+    if (l->boolean() != prefix)
+      return fail(a, "the planner streamed " + std::to_string(live.size()) + " of " +
+                         std::to_string(s.events.size()) + " trace events" +
+                         (prefix ? "" : ", not the start of its trace"));
+  }
   if (auto p = r.find("plan_drawn"))
     if (p->boolean() != s.planDrawn)
       return fail(a, std::string("the plan is ") + (s.planDrawn ? "" : "not ") + "drawn");

@@ -62,6 +62,14 @@ PlannerProgress PlannerJob::progress() const {
   return run_->progress;
 }
 
+std::vector<TraceEvent> PlannerJob::takeLiveEvents() {
+  if (!run_) return {};
+  std::lock_guard lock(run_->mutex);
+  std::vector<TraceEvent> out;
+  out.swap(run_->live);
+  return out;
+}
+
 std::optional<PlannerResult> PlannerJob::take() {
   if (dropped_) {
     std::optional<PlannerResult> r = std::move(dropped_);
@@ -84,10 +92,17 @@ void PlannerJob::work(std::shared_ptr<Run> run, Scene scene, RegraspSettings set
   PlannerResult result;
   try {
     RegraspPlanner planner(scene, settings);
-    PlanningRun planned =
-        runPlanning(planner, scene, settings, &run->cancel, [&run](const PlannerProgress& p) {
+    std::size_t sent = 0;  // trace events handed to the UI so far
+    PlanningRun planned = runPlanning(
+        planner, scene, settings, &run->cancel, [&run, &planner, &sent](const PlannerProgress& p) {
+          // Called on this thread between planner steps: the trace is not growing meanwhile.
+          const std::vector<TraceEvent>& events = planner.trace().events();
           std::lock_guard lock(run->mutex);
           run->progress = p;
+          sent = std::min(sent, events.size());  // (the search never takes events back)
+          run->live.insert(run->live.end(), events.begin() + static_cast<std::ptrdiff_t>(sent),
+                           events.end());
+          sent = events.size();
         });
     result.plan = std::move(planned.plan);
     result.events = planner.trace().events();

@@ -51,6 +51,9 @@ class PlannerJob {
   /// Running, or done with a result not taken yet.
   bool pending() const;
   PlannerProgress progress() const;
+  /// The trace events the worker added since the last call (sent with its progress, about
+  /// every 100 ms, and once more when the search ends): the roadmaps as they grow.
+  std::vector<TraceEvent> takeLiveEvents();
   /// The result once the worker is done (once: later calls give nothing).
   std::optional<PlannerResult> take();
   /// Seconds from cancel() to the job's end (the worker's, or letting it go), after a cancel.
@@ -67,6 +70,7 @@ class PlannerJob {
     std::condition_variable ended;
     bool done = false;
     PlannerProgress progress;
+    std::vector<TraceEvent> live;  ///< trace events not yet taken by the UI
     std::optional<PlannerResult> result;
   };
 
