@@ -65,6 +65,7 @@ GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scen
     state_.scene = loadScene(scene);
     state_.path = scene;
     showInSaveAs(state_, scene);
+    rememberFile(state_.recent, scene);
   }
   afterChange();
   state_.dirty = false;
@@ -236,6 +237,9 @@ void GuiApp::startPlanning() {
   const RegraspSettings& settings = state_.settings;
   state_.plannedVersion = state_.version;
   state_.liveEvents.clear();
+  state_.liveHeader = {state_.scene.name, settings.seed,
+                       static_cast<int>(state_.scene.grasps.size()),
+                       state_.scene.planner.turning_radius};
   state_.liveCursor = std::make_unique<TraceCursor>(state_.liveEvents,
                                                     static_cast<int>(state_.scene.grasps.size()));
   state_.job.start(state_.scene, settings);
@@ -262,8 +266,10 @@ void GuiApp::takePlannerResult() {
   state_.motion.reset();
   state_.motionMessage.clear();
   dropSimulation();
-  state_.events = std::move(r->events);
-  state_.header = r->header;
+  // A run let go after Cancel hands over no trace: what it streamed is kept instead.
+  const bool streamed = r->letGo && state_.liveCursor && !state_.liveEvents.empty();
+  state_.events = streamed ? state_.liveEvents : std::move(r->events);
+  state_.header = streamed ? state_.liveHeader : r->header;
   state_.cursor = std::make_unique<TraceCursor>(state_.events, state_.header.grasps);
   state_.timeline.reset(state_.events);
   state_.cursor->seek(state_.events.size());
@@ -274,10 +280,14 @@ void GuiApp::takePlannerResult() {
   if (r->cancelled) {
     state_.plan.reset();
     state_.planMessage =
-        r->letGo
+        !r->letGo ? "cancelled after " + std::to_string(state_.events.size()) + " trace events"
+        : streamed
             ? "cancelled; the planner had not stopped within " +
-                  std::to_string(PlannerJob::kCancelWait.count()) + " ms, so its trace was dropped"
-            : "cancelled after " + std::to_string(state_.events.size()) + " trace events";
+                  std::to_string(PlannerJob::kCancelWait.count()) + " ms: the " +
+                  std::to_string(state_.events.size()) +
+                  " trace events it had streamed are kept, the rest dropped"
+            : "cancelled; the planner had not stopped within " +
+                  std::to_string(PlannerJob::kCancelWait.count()) + " ms, so its trace was dropped";
   } else if (r->plan.status == PlanStatus::Solved) {
     state_.plan = std::move(r->plan);
     char buf[128];

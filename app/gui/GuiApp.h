@@ -83,6 +83,7 @@ struct GuiState {
   /// The running planner's roadmaps as they grow, from the events it streams.
   std::vector<TraceEvent> liveEvents;
   std::unique_ptr<TraceCursor> liveCursor;
+  TraceHeader liveHeader;
 
   // Debugger.
   std::unique_ptr<TraceCursor> cursor;
