@@ -36,6 +36,7 @@ void FileBrowser::start(Request request) {
   std::fill(name_.begin(), name_.end(), '\0');
   std::strncpy(name_.data(), request_.name.c_str(), name_.size() - 1);
   choosing_ = opening_ = true;
+  replacing_.reset();
   list();
 }
 
@@ -153,11 +154,28 @@ std::optional<std::filesystem::path> FileBrowser::draw(
       error_ = result->string() + " is not a folder";
       result.reset();
     }
-  } else if (result && std::filesystem::is_directory(*result)) {
+  } else if (std::error_code ec; result && std::filesystem::is_directory(*result, ec)) {
     folder_ = *result;  // a folder typed or chosen: go there
     std::fill(name_.begin(), name_.end(), '\0');
     list();
     result.reset();
+  }
+  if (result && request_.asksToReplace) {
+    std::error_code ec;
+    if (std::filesystem::exists(*result, ec)) {
+      replacing_ = *result;  // asked below, from the next frame on
+      result.reset();
+    }
+  }
+  if (replacing_) {
+    ImGui::TextColored({0.8f, 0.45f, 0.05f, 1}, "%s exists.", replacing_->filename().c_str());
+    ImGui::SameLine();
+    if (button("Replace", widgets)) {
+      result = replacing_;
+      replacing_.reset();
+    }
+    ImGui::SameLine();
+    if (button("Keep it", widgets)) replacing_.reset();
   }
   if (result || cancel) {
     choosing_ = false;

@@ -23,6 +23,7 @@ class FileBrowser {
     std::string name;              ///< the file name suggested
     std::string extension;         ///< files listed (".json"); empty: every file
     bool folders = false;          ///< a folder is chosen, not a file
+    bool asksToReplace = false;    ///< a file that exists is chosen once the user agrees
   };
   /// Starts choosing (the popup opens at the next draw).
   void start(Request request);
@@ -42,7 +43,8 @@ class FileBrowser {
   bool choosing_ = false, opening_ = false;
   std::filesystem::path folder_;
   std::vector<std::string> folders_, files_;
-  std::string error_;  ///< the folder cannot be read
+  std::string error_;                               ///< the folder cannot be read
+  std::optional<std::filesystem::path> replacing_;  ///< chosen, exists: waiting for "Replace"
   std::vector<char> name_ = std::vector<char>(512, '\0');
 };
 

@@ -829,6 +829,7 @@ void GuiApp::choose(GuiState::Choice choice) {
   FileBrowser::Request r;
   r.folder = here;
   r.extension = ".json";
+  r.asksToReplace = choice != Choice::Open && choice != Choice::ScreenshotFolder;
   switch (choice) {
     case Choice::Open:
       r.title = "Open scene";

@@ -13,7 +13,6 @@
 #include "PlannerOptions.h"
 #include "Shortcuts.h"
 #include "collision/Assembly.h"
-#include "optimize/PlanOptimizer.h"
 #include "render/Palette.h"
 #include "scene/SceneJson.h"
 
@@ -791,8 +790,8 @@ void GuiApp::statsPanel() {
                      lengths.walk_m);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
-        "A plan's length, everywhere in Pivot: how far the box's supporting edge "
-        "travels while carried, plus how far the robot walks alone.");
+        "A plan's length, everywhere in Pivot: how far the box's centre travels while it is "
+        "carried, plus how far the robot walks alone.");
   if (ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
     ImGui::TableSetupColumn("statistic", ImGuiTableColumnFlags_WidthFixed);
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
