@@ -11,7 +11,7 @@
 
 namespace pivot::app {
 
-/// One step of a pivot-gui-script/1 file (see docs/formats.md).
+/// One step of a pivot-gui-script/1 file (see docs/gui.md, "Scripted headless mode").
 struct ScriptAction {
   enum class Kind {
     Open,
