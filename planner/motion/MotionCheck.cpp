@@ -92,7 +92,8 @@ Pose2 flatBoxPose(const Eigen::Isometry3d& box, double sx, double sy, double sz)
 
 MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
                               const RobotModel& model, const Motion& motion,
-                              const MotionCheckSettings& s) {
+                              const MotionCheckSettings& s,
+                              const std::function<bool(double done)>& keepGoing) {
   MotionCheckReport report;
   report.min_zmp_margin_m = std::numeric_limits<double>::infinity();
   auto fail = [&](std::size_t frame, const std::string& what) {
@@ -151,6 +152,11 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
   std::array<std::optional<Pose2>, 2> lastFoot;
   bool wasGrasp = false;
   for (std::size_t i = 0; i < n; ++i) {
+    if (keepGoing && i % 100 == 0 && !keepGoing(static_cast<double>(i) / n)) {
+      report.ok = false;
+      report.message = "stopped";
+      return report;
+    }
     const MotionFrame& f = motion.frames[i];
     if (f.q.size() != model.dof()) {
       fail(i, "q has " + std::to_string(f.q.size()) + " values for " + std::to_string(model.dof()) +

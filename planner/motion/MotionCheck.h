@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include <string>
 
 #include "motion/FootstepPlanner.h"
@@ -74,9 +76,12 @@ struct MotionCheckReport {
 /// soles where they moved. At every frame it also measures, in 3D, the links' collision shapes
 /// touching the obstacles, the box and each other (RobotBody); those fail the motion when
 /// link_contacts_fail (the default). `model` must be HRP-2-like (halfSittingPose).
+/// `keepGoing`, when given, is asked now and then with the share of frames checked; when it
+/// says no, the report so far is returned with ok false and message "stopped".
 MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
                               const RobotModel& model, const Motion& motion,
-                              const MotionCheckSettings& settings = {});
+                              const MotionCheckSettings& settings = {},
+                              const std::function<bool(double done)>& keepGoing = {});
 
 /// The links that touch something at `frame` (an obstacle, the box beyond the hands, another
 /// link; as checkMotion counts them), a mask over `model`'s links, for a viewer to show. All

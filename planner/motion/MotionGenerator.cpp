@@ -400,9 +400,20 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   // The cart-table model of the walking height while the hands are free, of the holding one
   // while they are at the box: it changes where the robot stands, reaching or leaving.
   std::vector<int> heightModel(static_cast<std::size_t>(periods));
+  // Progress: the reference and the CoM a tenth of the work, the frames most, the checks the
+  // rest (as measured on two_passages).
+  bool stopped = false;
+  const auto share = [&](double from, double to) {
+    return [&, from, to](double done) {
+      stopped = stopped || (progress && !progress(from + (to - from) * done));
+      return !stopped;
+    };
+  };
+  const auto referenceShare = share(0.0, 0.04);
   {
     std::size_t k = 0;
     for (int i = 0; i < periods; ++i) {
+      if (i % 4096 == 0 && !referenceShare(static_cast<double>(i) / periods)) break;
       const double t = i * period;
       while (k + 1 < intervals.size() && t >= intervals[k].t1) ++k;
       const double tk = std::min(t, intervals[k].t1);
@@ -425,8 +436,14 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   ZmpPreviewSettings walkingZmp = settings.zmp;
   walkingZmp.com_height = settings.walking_com_height;
   const ZmpPreviewController holdingPreview(settings.zmp), walkingPreview(walkingZmp);
-  const ZmpTrack track = trackWithHeights({&holdingPreview, &walkingPreview}, heightModel,
-                                          reference, intervals.front().zmp0);
+  const ZmpTrack track =
+      stopped ? ZmpTrack{}
+              : trackWithHeights({&holdingPreview, &walkingPreview}, heightModel, reference,
+                                 intervals.front().zmp0, share(0.04, 0.1));
+  if (stopped) {
+    result.stopped = true;
+    return failed(-1, "stopped");
+  }
 
   // 3. Every frame by the prioritized IK, warm-started from the frame before.
   const Eigen::VectorXd halfSitting = halfSittingPose(model);
@@ -486,8 +503,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   const std::array<int, 2> wrists = {model.linkIndex("LARM_LINK5"), model.linkIndex("RARM_LINK5")};
   const std::array<int, 2> knees = {model.linkIndex("LLEG_LINK3"), model.linkIndex("RLEG_LINK3")};
   for (int i = 0; i < frameCount; ++i) {
-    // The frames are most of the work; the checks after them the rest.
-    if (progress && i % 100 == 0 && !progress(0.9 * i / frameCount)) {
+    if (i % 100 == 0 && !share(0.1, 0.78)(static_cast<double>(i) / frameCount)) {
       result.stopped = true;
       return failed(-1, "stopped");
     }
@@ -651,11 +667,11 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
                                                      presses[i]->force, settings.zmp.gravity)
                                       : zmp[i];
 
-  if (progress && !progress(0.9)) {
+  result.checks = checkMotion(scene, world, model, motion, settings.checks, share(0.78, 1.0));
+  if (stopped) {
     result.stopped = true;
     return failed(-1, "stopped");
   }
-  result.checks = checkMotion(scene, world, model, motion, settings.checks);
   MotionSummary& summary = motion.summary;
   summary.duration_s = motion.frames.back().t;
   summary.pivots = timeline.pivots;

@@ -82,7 +82,8 @@ ZmpTrack ZmpPreviewController::track(const std::vector<Eigen::Vector2d>& zmpRefe
 ZmpTrack trackWithHeights(const std::vector<const ZmpPreviewController*>& controllers,
                           const std::vector<int>& which,
                           const std::vector<Eigen::Vector2d>& zmpReference,
-                          const Eigen::Vector2d& initialCom) {
+                          const Eigen::Vector2d& initialCom,
+                          const std::function<bool(double done)>& keepGoing) {
   ZmpTrack out;
   const std::size_t steps = zmpReference.size();
   if (steps == 0 || controllers.empty() || which.empty()) return out;
@@ -106,6 +107,7 @@ ZmpTrack trackWithHeights(const std::vector<const ZmpPreviewController*>& contro
     return preview;
   };
   for (std::size_t k = 0; k < steps; ++k) {
+    if (keepGoing && k % 4096 == 0 && !keepGoing(static_cast<double>(k) / steps)) return out;
     const ZmpPreviewController& c = controllerAt(k);
     const ZmpPreviewGains& gains = c.gains();
     const Eigen::RowVector2d p = c.model().c * x;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include <vector>
 
 #include <Eigen/Core>
@@ -78,11 +80,14 @@ class ZmpPreviewController {
 /// its last value). Where the controller changes the state carries over and the integral of
 /// the ZMP error is set so that the new law gives the jerk the old one would (a bumpless
 /// change); change it where the CoM is at rest: the model's ZMP there jumps by the change of
-/// z_c / g times the CoM's acceleration.
+/// z_c / g times the CoM's acceleration. `keepGoing`, when given, is asked now and then with
+/// the share done; when it says no, the track made so far is returned (shorter than the
+/// reference).
 ZmpTrack trackWithHeights(const std::vector<const ZmpPreviewController*>& controllers,
                           const std::vector<int>& which,
                           const std::vector<Eigen::Vector2d>& zmpReference,
-                          const Eigen::Vector2d& initialCom);
+                          const Eigen::Vector2d& initialCom,
+                          const std::function<bool(double done)>& keepGoing = {});
 
 /// The cart-table ZMP p = c - (z / g) c'' of any CoM trajectory sampled every `dt`, with c''
 /// from central differences (the nearest central stencil at both ends) and z each sample's

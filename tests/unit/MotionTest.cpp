@@ -364,6 +364,37 @@ TEST(Motion, SameInputGivesTheSameMotion) {
   EXPECT_EQ(motionToText(a.motion), motionToText(b.motion));
 }
 
+TEST(Motion, ProgressReportsItsShareAndStopsWhenTold) {
+  const Corridor c;
+  const CollisionWorld world(c.scene);
+  // Told to stop at once: no frames made, and it says it stopped (not that the plan failed).
+  std::vector<double> told;
+  const MotionResult stopped =
+      generateMotion(c.scene, c.plan, hrp2(), world, {}, [&](double done) {
+        told.push_back(done);
+        return false;
+      });
+  EXPECT_TRUE(stopped.stopped);
+  EXPECT_FALSE(stopped.ok);
+  EXPECT_EQ(told.size(), 1u);
+  // Told to go on: the shares rise from 0 towards 1, and the motion is the one made without.
+  told.clear();
+  MotionResult full = generateMotion(c.scene, c.plan, hrp2(), world, {}, [&](double done) {
+    told.push_back(done);
+    return true;
+  });
+  ASSERT_TRUE(full.ok) << full.message;
+  EXPECT_FALSE(full.stopped);
+  ASSERT_GT(told.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(told.begin(), told.end()));
+  EXPECT_GE(told.front(), 0.0);
+  EXPECT_LE(told.back(), 1.0);
+  EXPECT_GT(told.back(), 0.9);
+  MotionResult plain = generateMotion(c.scene, c.plan, hrp2(), world);
+  full.motion.summary.generation_time_s = plain.motion.summary.generation_time_s = 0.0;
+  EXPECT_EQ(motionToText(full.motion), motionToText(plain.motion));
+}
+
 TEST(Motion, FileKeepsTheMotionAndItsChecks) {
   const Corridor c;
   const CollisionWorld world(c.scene);
