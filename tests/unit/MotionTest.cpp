@@ -369,11 +369,10 @@ TEST(Motion, ProgressReportsItsShareAndStopsWhenTold) {
   const CollisionWorld world(c.scene);
   // Told to stop at once: no frames made, and it says it stopped (not that the plan failed).
   std::vector<double> told;
-  const MotionResult stopped =
-      generateMotion(c.scene, c.plan, hrp2(), world, {}, [&](double done) {
-        told.push_back(done);
-        return false;
-      });
+  const MotionResult stopped = generateMotion(c.scene, c.plan, hrp2(), world, {}, [&](double done) {
+    told.push_back(done);
+    return false;
+  });
   EXPECT_TRUE(stopped.stopped);
   EXPECT_FALSE(stopped.ok);
   EXPECT_EQ(told.size(), 1u);
