@@ -62,7 +62,12 @@ target_compile_definitions(pivot_window_tests PRIVATE
 add_test(NAME window_tests_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:pivot_window_tests>)
 
-# The GUI: scripted runs offscreen (EGL), and the real window under Xvfb.
+# The GUI: scripted runs offscreen (EGL), and the real window under Xvfb. Each run starts from
+# an empty output folder: scripts write files there and expect them to be new.
+add_test(NAME gui_output_clean
+  COMMAND ${CMAKE_COMMAND} -E rm -rf gui_output
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(gui_output_clean PROPERTIES FIXTURES_SETUP gui_output)
 foreach(script edit_drag_save undo_redo debugger cancel motion_playback plan_invalid_scene
                open_clears saved_state video help_overlay simulate panel_resize
                debugger_views browser timeline motion_cancel)
@@ -71,6 +76,7 @@ foreach(script edit_drag_save undo_redo debugger cancel motion_playback plan_inv
             --script ${CMAKE_CURRENT_SOURCE_DIR}/gui/${script}.json
             --out gui_output/${script} ${PROJECT_SOURCE_DIR}/scenes/two_passages.json
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(gui_script_${script} PROPERTIES FIXTURES_REQUIRED gui_output)
 endforeach()
 add_test(NAME gui_cancel_crowded_scene
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/cancel_crowded.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
