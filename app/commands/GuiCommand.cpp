@@ -67,11 +67,15 @@ void addGuiCommand(CLI::App& app, CommandRun& run) {
       "gui",
       "The interactive tool: edit the scene, plan, step through the roadmaps, play the plan "
       "back (default scene: scenes/two_passages.json); --headless runs a script offscreen");
-  sub->add_option("SCENE", args->scene, "pivot-scene/1 file to open");
+  sub->add_option("SCENE", args->scene,
+                  "pivot-scene/1 file to open (recent files are kept in "
+                  "$XDG_CONFIG_HOME/pivot/recent.json, else ~/.config/pivot/recent.json)");
   sub->add_flag("--headless", args->headless,
                 "no window: render offscreen through EGL and play --script");
   sub->add_option("--script", args->script, "pivot-gui-script/1 file of actions (headless)");
-  sub->add_option("--out", args->out, "folder for the script's snapshots")->capture_default_str();
+  sub->add_option("--out", args->out,
+                  "folder for the script's snapshots and screenshots (made if missing)")
+      ->capture_default_str();
   sub->add_option("--size", args->size, "window size WxH in pixels")->capture_default_str();
   sub->add_option("--frames", args->frames,
                   "quit after this many frames (0: when the user quits); for smoke tests")
