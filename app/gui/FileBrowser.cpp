@@ -19,13 +19,6 @@ namespace {
 // A huge folder is listed in part: the popup must stay quick to draw.
 constexpr std::size_t kMostEntries = 2000;
 
-bool button(const char* label, std::map<std::string, WidgetRect>& widgets) {
-  const bool pressed = ImGui::Button(label);
-  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  widgets[label] = {a.x, a.y, b.x, b.y};
-  return pressed;
-}
-
 }  // namespace
 
 void FileBrowser::start(Request request) {
@@ -33,11 +26,15 @@ void FileBrowser::start(Request request) {
   std::error_code ec;
   folder_ = std::filesystem::absolute(
       request_.folder.empty() ? std::filesystem::current_path(ec) : request_.folder, ec);
-  std::fill(name_.begin(), name_.end(), '\0');
-  std::strncpy(name_.data(), request_.name.c_str(), name_.size() - 1);
+  setName(request_.name);
   choosing_ = opening_ = true;
   replacing_.reset();
   list();
+}
+
+void FileBrowser::setName(const std::string& name) {
+  std::fill(name_.begin(), name_.end(), '\0');
+  std::strncpy(name_.data(), name.c_str(), name_.size() - 1);
 }
 
 void FileBrowser::list() {
@@ -94,7 +91,8 @@ std::optional<std::filesystem::path> FileBrowser::draw(
   std::optional<std::filesystem::path> result;
   bool cancel = ImGui::IsKeyPressed(keys::kEscape, false);
 
-  if (button("Up", widgets) && folder_.has_parent_path() && folder_ != folder_.root_path()) {
+  if (recordedButton("Up", widgets) && folder_.has_parent_path() &&
+      folder_ != folder_.root_path()) {
     folder_ = folder_.parent_path();
     list();
   }
@@ -112,8 +110,7 @@ std::optional<std::filesystem::path> FileBrowser::draw(
     for (const std::string& f : files_) {
       const bool picked = f == name_.data();
       if (ImGui::Selectable(f.c_str(), picked, ImGuiSelectableFlags_AllowDoubleClick)) {
-        std::fill(name_.begin(), name_.end(), '\0');
-        std::strncpy(name_.data(), f.c_str(), name_.size() - 1);
+        setName(f);
         if (ImGui::IsMouseDoubleClicked(0)) result = chosen();
       }
     }
@@ -130,8 +127,7 @@ std::optional<std::filesystem::path> FileBrowser::draw(
       for (const std::filesystem::path& r : recent)
         if (ImGui::Selectable(r.string().c_str())) {
           folder_ = r.parent_path();
-          std::fill(name_.begin(), name_.end(), '\0');
-          std::strncpy(name_.data(), r.filename().string().c_str(), name_.size() - 1);
+          setName(r.filename().string());
           list();
         }
       ImGui::EndListBox();
@@ -145,9 +141,9 @@ std::optional<std::filesystem::path> FileBrowser::draw(
   if (ImGui::InputTextWithHint("##name", hintText, name_.data(), name_.size(),
                                ImGuiInputTextFlags_EnterReturnsTrue))
     result = chosen();
-  if (button(request_.confirm.c_str(), widgets)) result = chosen();
+  if (recordedButton(request_.confirm.c_str(), widgets)) result = chosen();
   ImGui::SameLine();
-  if (button("Cancel##browser", widgets)) cancel = true;
+  if (recordedButton("Cancel##browser", widgets)) cancel = true;
   if (result && request_.folders) {
     std::error_code ec;
     if (!std::filesystem::is_directory(*result, ec)) {
@@ -156,7 +152,7 @@ std::optional<std::filesystem::path> FileBrowser::draw(
     }
   } else if (std::error_code ec; result && std::filesystem::is_directory(*result, ec)) {
     folder_ = *result;  // a folder typed or chosen: go there
-    std::fill(name_.begin(), name_.end(), '\0');
+    setName("");
     list();
     result.reset();
   }
@@ -170,12 +166,12 @@ std::optional<std::filesystem::path> FileBrowser::draw(
   if (replacing_) {
     ImGui::TextColored({0.8f, 0.45f, 0.05f, 1}, "%s exists.", replacing_->filename().c_str());
     ImGui::SameLine();
-    if (button("Replace", widgets)) {
+    if (recordedButton("Replace", widgets)) {
       result = replacing_;
       replacing_.reset();
     }
     ImGui::SameLine();
-    if (button("Keep it", widgets)) replacing_.reset();
+    if (recordedButton("Keep it", widgets)) replacing_.reset();
   }
   if (result || cancel) {
     choosing_ = false;

@@ -37,6 +37,7 @@ class FileBrowser {
 
  private:
   void list();
+  void setName(const std::string& name);
   std::filesystem::path chosen() const;
 
   Request request_;

@@ -56,6 +56,9 @@ struct WidgetRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
+/// ImGui::Button that also records its rectangle by label in `widgets`, for scripts.
+bool recordedButton(const char* label, std::map<std::string, WidgetRect>& widgets);
+
 /// The whole GUI state in one plain struct (Polyscope's way): panels read and edit it, the
 /// viewport draws it; nothing else holds state.
 struct GuiState {

@@ -66,11 +66,15 @@ void colouredWrapped(const ImVec4& c, const std::string& text) {
 
 }  // namespace
 
-bool GuiApp::button(const char* label) {
+bool recordedButton(const char* label, std::map<std::string, WidgetRect>& widgets) {
   const bool pressed = ImGui::Button(label);
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  state_.widgets[label] = {a.x, a.y, b.x, b.y};
+  widgets[label] = {a.x, a.y, b.x, b.y};
   return pressed;
+}
+
+bool GuiApp::button(const char* label) {
+  return recordedButton(label, state_.widgets);
 }
 
 bool GuiApp::sliderInt(const char* label, int& value, int lo, int hi) {
@@ -294,7 +298,7 @@ void GuiApp::scenePanel() {
   if (button("Save As")) save(std::filesystem::path(state_.saveAs.data()));
   ImGui::SameLine();
   if (button("...")) choose(GuiState::Choice::SaveAs);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("choose the file in a browser");
+  hint("choose the file in a browser");
   if (button("Save")) {
     if (state_.path.empty())
       state_.status = "save: the scene has no file yet; use Save As";
@@ -734,10 +738,6 @@ namespace {
 // with thousands apart, lists joined.
 std::string statText(const Json& v, const std::string& key) {
   char buf[64];
-  const auto ends = [&](const char* suffix) {
-    const std::string x = suffix;
-    return key.size() > x.size() && key.compare(key.size() - x.size(), x.size(), x) == 0;
-  };
   if (v.is_number_integer() || v.is_number_unsigned()) {
     std::string digits = std::to_string(v.get<std::int64_t>());
     for (int at = static_cast<int>(digits.size()) - 3; at > (digits[0] == '-' ? 1 : 0); at -= 3)
@@ -746,7 +746,11 @@ std::string statText(const Json& v, const std::string& key) {
   }
   if (v.is_number()) {
     const double x = v.get<double>();
-    std::snprintf(buf, sizeof buf, ends("_s") ? "%.3f s" : ends("_m") ? "%.2f m" : "%.4g", x);
+    std::snprintf(buf, sizeof buf,
+                  key.ends_with("_s")   ? "%.3f s"
+                  : key.ends_with("_m") ? "%.2f m"
+                                        : "%.4g",
+                  x);
     return buf;
   }
   if (v.is_string()) return v.get<std::string>();

@@ -148,6 +148,14 @@ int runDesktopGui(const std::filesystem::path& scene, render::Size size, int fra
   return status;
 }
 
+std::vector<InputFrame> clickOn(const WidgetRect& widget) {
+  InputFrame at;
+  at.mouse = {(widget.x0 + widget.x1) / 2.0, (widget.y0 + widget.y1) / 2.0};
+  InputFrame down = at;
+  down.leftDown = true;
+  return {at, down, at, at};
+}
+
 struct OffscreenGui::ImGuiSession {
   app::ImGuiSession context;
   bool backend = false;
@@ -300,11 +308,7 @@ int HeadlessRun::run() {
           for (const auto& [label, rect] : widgets) known += (known.empty() ? "" : ", ") + label;
           return fail(a, "no button \"" + a.text + "\" on screen; there are: " + known);
         }
-        InputFrame at;
-        at.mouse = {(it->second.x0 + it->second.x1) / 2.0, (it->second.y0 + it->second.y1) / 2.0};
-        InputFrame down = at;
-        down.leftDown = true;
-        if (!frames({at, down, at, at})) return 1;
+        if (!frames(clickOn(it->second))) return 1;
         break;
       }
       case ScriptAction::Kind::Drag:

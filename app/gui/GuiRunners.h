@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/Image.h"
 #include "render/RenderContext.h"
@@ -26,6 +27,11 @@ struct InputFrame {
   std::string text;  ///< characters typed in this frame (UTF-8)
   bool ctrl = false, shift = false, alt = false;
 };
+
+struct WidgetRect;
+/// The frames of a mouse click in the middle of a widget: over it, down, up, and one more for
+/// ImGui to act on it.
+std::vector<InputFrame> clickOn(const WidgetRect& widget);
 
 /// The GUI drawn offscreen through EGL one frame at a time, for scripts and benchmarks: the
 /// context, Dear ImGui with its OpenGL 3 back end, and the app. One at a time (ImGui's context

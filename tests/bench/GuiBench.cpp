@@ -45,11 +45,9 @@ class Gui {
   bool press(const std::string& label) {
     const auto it = state().widgets.find(label);
     if (it == state().widgets.end()) return false;
-    InputFrame at;
-    at.mouse = {(it->second.x0 + it->second.x1) / 2.0, (it->second.y0 + it->second.y1) / 2.0};
-    InputFrame down = at;
-    down.leftDown = true;
-    return frame(at) && frame(down) && frame(at) && frame(at);
+    for (const InputFrame& f : clickOn(it->second))
+      if (!frame(f)) return false;
+    return true;
   }
   // Runs frames until `busy` is false (a worker's job), at most `seconds`.
   template <class Busy>
