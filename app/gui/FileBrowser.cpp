@@ -100,7 +100,8 @@ std::optional<std::filesystem::path> FileBrowser::draw(
   ImGui::TextWrapped("%s", folder_.string().c_str());
   if (!error_.empty()) ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", error_.c_str());
 
-  const float footer = 2.6f * ImGui::GetFrameHeightWithSpacing();
+  // The name field and the buttons, and the question about replacing a file when it is asked.
+  const float footer = (replacing_ ? 3.7f : 2.6f) * ImGui::GetFrameHeightWithSpacing();
   const bool showRecent = !request_.folders && !recent.empty();
   const float height = ImGui::GetContentRegionAvail().y - footer;
   if (ImGui::BeginListBox("##entries", {-1, showRecent ? height * 0.7f : height})) {
