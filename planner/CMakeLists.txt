@@ -75,6 +75,7 @@ target_link_libraries(pivot_planner PRIVATE urdfdom::urdfdom_model)
 find_path(PIVOT_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(PIVOT_MUJOCO_LIBRARY mujoco REQUIRED)
 add_library(pivot_simulate
+  simulate/BalanceStabilizer.cpp
   simulate/LimbTracking.cpp
   simulate/MujocoScene.cpp
   simulate/PhysicsReplay.cpp

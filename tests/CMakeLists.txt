@@ -36,6 +36,7 @@ add_executable(pivot_unit_tests
   unit/BoxHoldTest.cpp
   unit/SimulationTest.cpp
   unit/LimbTrackingTest.cpp
+  unit/BalanceStabilizerTest.cpp
 )
 target_link_libraries(pivot_unit_tests PRIVATE pivot_planner pivot_simulate fcl GTest::gtest_main)
 target_compile_definitions(pivot_unit_tests PRIVATE

@@ -35,6 +35,7 @@ struct SimulateArgs {
   std::optional<double> box_friction;
   bool quiet = false;
   bool open_loop = false;
+  bool no_stabilizer = false;
 };
 
 // The planned motion's playback with the simulated robot and box see-through over it.
@@ -94,6 +95,7 @@ int runSimulate(const SimulateArgs& args) {
   physics.box_mass_kg = args.box_mass.value_or(scene.object_mass);
   physics.box_friction = args.box_friction.value_or(scene.object_friction);
   physics.closed_loop = !args.open_loop;
+  physics.stabilize = !args.no_stabilizer;
   SimulationResult result;
   try {
     const bool tty = !args.quiet && isatty(fileno(stderr));
@@ -177,12 +179,22 @@ void addSimulateCommand(CLI::App& app, CommandRun& run) {
            {"--kp", &p.kp, 0, 1e7, "servo stiffness of the other joints, N m/rad"},
            {"--kd", &p.kd, 0, 1e5, "servo damping of the other joints, N m s/rad"},
            {"--armature", &p.armature, 0, 100, "reflected rotor inertia of each joint, kg m^2"},
-           {"--timestep", &p.timestep_s, 1e-5, 0.01, "physics step, s"}})
+           {"--timestep", &p.timestep_s, 1e-5, 0.01, "physics step, s"},
+           {"--foot-damping", &p.balance.foot_damping, 1, 1e6,
+            "balance stabilizer: foot damping, N m s/rad (each standing sole turns at its moment "
+            "error over this)"},
+           {"--foot-return", &p.balance.return_s, 0.01, 100,
+            "balance stabilizer: time constant of the soles' turns going back to the plan, s"},
+           {"--dcm-gain", &p.balance.dcm_gain, 0, 10,
+            "balance stabilizer: the desired ZMP leads the plan's by this times the DCM's error"}})
     sub->add_option(k.name, *k.value, k.help)->check(numberIn(k.lo, k.hi))->capture_default_str();
   sub->add_flag("--open-loop", args->open_loop,
                 "no feedback: the joints track the motion as it is, and the robot drifts with its "
                 "feet (by default the plan moves with the soles as they stand and each step "
                 "lands its foot back towards its planned place)");
+  sub->add_flag("--no-stabilizer", args->no_stabilizer,
+                "closed loop without the balance stabilizer (foot damping with DCM feedback): the "
+                "stiff robot rocks on its soles' edges");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   sub->callback([&run, args] { run = [args] { return runSimulate(*args); }; });
 }

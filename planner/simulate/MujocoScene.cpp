@@ -4,6 +4,8 @@
 #include <cmath>
 #include <variant>
 
+#include <Eigen/Geometry>
+
 #include "collision/MeshLoader.h"
 #include "scene/JsonReader.h"
 #include "scene/XmlText.h"
@@ -113,6 +115,64 @@ struct Writer {
   }
 };
 
+/// The pieces of a mesh that share no vertex, each its vertices' indices.
+std::vector<std::vector<int>> connectedPieces(const TriangleMesh& mesh) {
+  std::vector<int> parent(mesh.vertices.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto root = [&](int v) {
+    while (parent[static_cast<std::size_t>(v)] != v)
+      v = parent[static_cast<std::size_t>(v)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    return v;
+  };
+  for (const auto& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) parent[static_cast<std::size_t>(root(t[k]))] = root(t[0]);
+  std::vector<std::vector<int>> pieces;
+  std::vector<int> pieceOf(parent.size(), -1);
+  std::vector<bool> used(parent.size(), false);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) used[static_cast<std::size_t>(v)] = true;
+  for (std::size_t v = 0; v < parent.size(); ++v) {
+    if (!used[v]) continue;
+    int& piece = pieceOf[static_cast<std::size_t>(root(static_cast<int>(v)))];
+    if (piece < 0) {
+      piece = static_cast<int>(pieces.size());
+      pieces.emplace_back();
+    }
+    pieces[static_cast<std::size_t>(piece)].push_back(static_cast<int>(v));
+  }
+  return pieces;
+}
+
+/// Whether a closed piece is convex: every vertex on one side of each of its triangles' planes.
+/// MuJoCo collides a mesh as its convex hull, which is the piece itself only then.
+bool convex(const TriangleMesh& mesh, const std::vector<int>& piece) {
+  std::vector<bool> in(mesh.vertices.size(), false);
+  for (int v : piece) in[static_cast<std::size_t>(v)] = true;
+  auto at = [&](int v) {
+    const auto& p = mesh.vertices[static_cast<std::size_t>(v)];
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  Eigen::AlignedBox3d bounds;
+  for (int v : piece) bounds.extend(at(v));
+  const double tolerance = 1e-6 * bounds.diagonal().norm();
+  for (const auto& t : mesh.triangles) {
+    if (!in[static_cast<std::size_t>(t[0])]) continue;
+    const Eigen::Vector3d a = at(t[0]);
+    const Eigen::Vector3d n = (at(t[1]) - a).cross(at(t[2]) - a);
+    if (n.norm() < 1e-12) continue;
+    const Eigen::Vector3d unit = n.normalized();
+    bool above = false, below = false;
+    for (int v : piece) {
+      const double side = unit.dot(at(v) - a);
+      above = above || side > tolerance;
+      below = below || side < -tolerance;
+    }
+    if (above && below) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<ServoGains> servoGains(const RobotModel& model, const MotionLinks& links,
@@ -156,7 +216,36 @@ MujocoScene buildMujocoScene(const RobotModel& model, const Scene& scene,
                " " + kWorldBits + " friction=\"" + num(settings.box_friction) +
                " 0.005 0.0001\"/>\n";
     } else {
-      result.left_out.push_back(name + ": mesh obstacles are not simulated");
+      // Each piece of the mesh that shares no vertex with another is a static mesh geom, in
+      // the scene's placement: MuJoCo collides it as its convex hull, so a piece that is not
+      // convex is left out rather than filled in.
+      const auto& placed = std::get<MeshObstacle>(obstacle.shape);
+      const TriangleMesh mesh = loadTriangleMesh(placed.resolved);
+      const double c = std::cos(placed.pose.yaw), sn = std::sin(placed.pose.yaw);
+      const std::vector<std::vector<int>> pieces = connectedPieces(mesh);
+      for (std::size_t k = 0; k < pieces.size(); ++k) {
+        const std::string piece =
+            name + (pieces.size() > 1 ? " piece " + std::to_string(k + 1) : "");
+        if (pieces[k].size() < 4 || !convex(mesh, pieces[k])) {
+          result.left_out.push_back(piece +
+                                    ": not convex, so not simulated (MuJoCo collides a "
+                                    "mesh as its convex hull)");
+          continue;
+        }
+        const std::string asset = "obstacle" + std::to_string(index) + "_" + std::to_string(k);
+        writer.assets += "<mesh name=\"" + asset + "\" vertex=\"";
+        for (int v : pieces[k]) {
+          const auto& p = mesh.vertices[static_cast<std::size_t>(v)];
+          const double x = p[0] * placed.scale, y = p[1] * placed.scale;
+          writer.assets += num(placed.pose.x + c * x - sn * y) + " " +
+                           num(placed.pose.y + sn * x + c * y) + " " + num(p[2] * placed.scale) +
+                           " ";
+        }
+        writer.assets += "\"/>\n";
+        world += "    <geom name=\"obstacle:" + xmlText(name) + ":" + std::to_string(k) +
+                 "\" type=\"mesh\" mesh=\"" + asset + "\" " + kWorldBits + " friction=\"" +
+                 num(settings.box_friction) + " 0.005 0.0001\"/>\n";
+      }
     }
   }
   const Eigen::Vector3d half(scene.object_sx / 2, scene.object_sy / 2, scene.object_sz / 2);

@@ -17,7 +17,7 @@ inline constexpr const char* kMujocoBox = "box";
 /// A MuJoCo model of a scene, as MJCF text.
 struct MujocoScene {
   std::string mjcf;
-  /// Obstacles the model leaves out, with why ("wall_mesh: mesh obstacles are not simulated").
+  /// Obstacles the model leaves out, with why ("ramp: not convex, so not simulated ...").
   std::vector<std::string> left_out;
 };
 
@@ -36,7 +36,9 @@ std::vector<ServoGains> servoGains(const RobotModel& model, const MotionLinks& l
 /// The robot on a free-floating root, its links as bodies with the URDF's masses and inertias
 /// and its collision shapes as geoms, each movable joint a hinge (or slide) driven by a motor
 /// limited to the URDF effort; the box as a free body (`kMujocoBox`) at the origin; the floor
-/// plane (`kMujocoFloor`) and the scene's box obstacles as static boxes. The robot's geoms
+/// plane (`kMujocoFloor`), the scene's box obstacles as static boxes and each convex piece of its
+/// mesh obstacles (the parts that share no vertex) as a static mesh; a piece that is not convex
+/// is left out, as MuJoCo would collide its convex hull. The robot's geoms
 /// collide with the floor and the obstacles only (not with each other or the box: the grasp
 /// model joins hands and box); the box collides with the floor and the obstacles.
 MujocoScene buildMujocoScene(const RobotModel& model, const Scene& scene,

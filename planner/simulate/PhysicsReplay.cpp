@@ -15,6 +15,7 @@
 #include "motion/FootstepPlanner.h"
 #include "robot/Kinematics.h"
 #include "scene/JsonReader.h"
+#include "simulate/BalanceStabilizer.h"
 #include "simulate/LimbTracking.h"
 #include "simulate/MujocoScene.h"
 
@@ -204,6 +205,8 @@ class Replay {
   /// Closed loop: how far each sole (and the body, their mean) stands from the plan at frame i;
   /// a swinging sole lands nearer its planned place.
   void trackStance(std::size_t i);
+  /// Closed loop: the balance stabilizer's reading at frame i, and its update.
+  void stabilize(std::size_t i);
   void driveJoints(const MotionFrame& from, const MotionFrame& to, double u, StepLoads& loads);
   /// The grasp's forces on the hands and the box; `hold` in [0, 1] scales them while the hands
   /// let go.
@@ -249,6 +252,7 @@ class Replay {
   // (and, while it swings, its offset when it was lifted and when it lands) and the body's,
   // their mean; the joints' corrections at the start and the end of the frame being simulated.
   std::optional<LimbTracking> legs_;
+  std::optional<BalanceStabilizer> balance_;
   std::vector<std::optional<Eigen::Isometry3d>> soleTargets_;
   std::array<Pose2, 2> footDrift_{}, liftDrift_{}, landDrift_{};
   std::array<std::size_t, 2> swingStart_{0, 0}, swingEnd_{0, 0};
@@ -317,6 +321,7 @@ Replay::Replay(const RobotModel& model, const Scene& scene, const Motion& motion
   correctionFrom_ = correctionTo_ = Eigen::VectorXd::Zero(model.dof());
   if (settings.closed_loop) {
     legs_.emplace(model, std::vector<int>{soleLinks[0], soleLinks[1]});
+    if (settings.stabilize) balance_.emplace(settings.balance);
     soleTargets_.resize(2);
   }
 
@@ -394,11 +399,57 @@ void Replay::correct(std::size_t i) {
   // The legs reach from the plan's body carried along with the stance: each sole where the
   // stance puts it, a swinging one landing nearer its planned place. The rest of the body (the
   // hands with the box) moves with the stance as planned.
-  for (std::size_t f = 0; f < 2; ++f)
-    soleTargets_[f] = offsetBy(footDrift_[f], plannedTo_[static_cast<std::size_t>(soleLinks_[f])]);
+  if (balance_) stabilize(i);
+  for (std::size_t f = 0; f < 2; ++f) {
+    Eigen::Isometry3d sole =
+        offsetBy(footDrift_[f], plannedTo_[static_cast<std::size_t>(soleLinks_[f])]);
+    if (balance_) {
+      const Eigen::Vector2d& turn = balance_->soleTurns()[f];
+      sole.linear() = sole.linear() * (Eigen::AngleAxisd(turn.x(), Eigen::Vector3d::UnitX()) *
+                                       Eigen::AngleAxisd(turn.y(), Eigen::Vector3d::UnitY()))
+                                          .toRotationMatrix();
+    }
+    soleTargets_[f] = sole;
+  }
   Eigen::VectorXd q = to.q;
   legs_->reach(offsetBy(bodyDrift_, to.base), soleTargets_, q);
   correctionTo_ = q - to.q;
+}
+
+void Replay::stabilize(std::size_t i) {
+  const MotionFrame& before = motion_.frames[i > 0 ? i - 1 : i];
+  const MotionFrame& now = motion_.frames[i];
+  const MotionFrame& next = motion_.frames[i + 1];
+  // The plan carried along with the stance, as the legs follow it.
+  const Eigen::Rotation2Dd turn(bodyDrift_.yaw);
+  const Eigen::Vector2d shift(bodyDrift_.x, bodyDrift_.y);
+  auto carried = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d { return turn * p + shift; };
+
+  const SoleContacts c = soleContacts();
+  BalanceReading in;
+  in.weight = weight_;
+  in.force = c.fz;
+  if (c.fz > 0.0) in.zmp = c.moment / c.fz;
+  const Stance soles{floorPose(bodyPose(d_.get(), soleBodies_[0])),
+                     floorPose(bodyPose(d_.get(), soleBodies_[1]))};
+  for (int f = 0; f < 2; ++f) {
+    in.foot_force[f] = c.per_foot[f];
+    in.touching[f] = c.per_foot[f] > kContactForceN;
+    in.sole_yaw[f] = (f == 0 ? soles.left : soles.right).yaw;
+  }
+  if (in.touching[0] || in.touching[1])
+    in.support = supportPolygon(soles, in.touching[0], in.touching[1], {});
+  mj_subtreeVel(m_.get(), d_.get());
+  const mjtNum* com = d_->subtree_com + 3 * rootBody_;
+  const mjtNum* velocity = d_->subtree_linvel + 3 * rootBody_;
+  in.com = Eigen::Vector2d(com[0], com[1]);
+  in.com_velocity = Eigen::Vector2d(velocity[0], velocity[1]);
+  in.planned_zmp = carried(now.zmp);
+  in.planned_com = carried(now.com.head<2>());
+  in.planned_com_velocity =
+      turn * (next.com.head<2>() - before.com.head<2>()) / std::max(1e-9, next.t - before.t);
+  in.com_height = now.com.z();
+  balance_->update(in, next.t - now.t);
 }
 
 void Replay::driveJoints(const MotionFrame& from, const MotionFrame& to, double u,

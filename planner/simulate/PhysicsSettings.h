@@ -1,6 +1,7 @@
 #pragma once
 
 #include "scene/Scene.h"
+#include "simulate/BalanceStabilizer.h"
 
 namespace pivot {
 
@@ -52,6 +53,10 @@ struct PhysicsSettings {
   /// every pivot, and open loop the whole plan drifts with them.
   double max_step_correction_m = 0.03;
   double max_step_correction_rad = 0.05;
+  /// Closed loop: the balance stabilizer (foot damping with DCM feedback) on top of the stance
+  /// feedback. Off, the stiff robot rocks on its soles' edges and falls walking.
+  bool stabilize = true;
+  BalanceGains balance;
 
   // Tolerances of the verdict.
   /// The root link tilts at most this far from upright, degrees.

@@ -26,8 +26,9 @@ const pivot::RobotModel& hrp2() {
 }
 
 /// Plans `scene` with seed 1 and makes its motion (not timed), then replays it once per
-/// iteration, closed loop (the default) or open loop.
-void runReplay(benchmark::State& state, const std::string& scenePath, bool closedLoop = true) {
+/// iteration, closed loop (the default, with or without the balance stabilizer) or open loop.
+void runReplay(benchmark::State& state, const std::string& scenePath, bool closedLoop = true,
+               bool stabilize = true) {
   const pivot::Scene scene = pivot::loadScene(source(scenePath));
   pivot::RegraspSettings settings;
   settings.seed = 1;
@@ -42,6 +43,7 @@ void runReplay(benchmark::State& state, const std::string& scenePath, bool close
   }
   pivot::PhysicsSettings physics = pivot::physicsFor(scene);
   physics.closed_loop = closedLoop;
+  physics.stabilize = stabilize;
   double wall = 0.0, simulated = 0.0;
   for (auto _ : state) {
     const pivot::SimulationResult r = pivot::simulateMotion(hrp2(), scene, motion.motion, physics);
@@ -63,13 +65,19 @@ void BM_SimulateShortPushOpenLoop(benchmark::State& state) {
   runReplay(state, "tests/data/short_push.json", false);
 }
 
-/// one_passage: replayed until it fails (the report says when).
+/// The same closed loop without the balance stabilizer: what the stabilizer costs.
+void BM_SimulateShortPushNoStabilizer(benchmark::State& state) {
+  runReplay(state, "tests/data/short_push.json", true, false);
+}
+
+/// one_passage, 294 s: replayed to its end, or until it fails (`passed` says which).
 void BM_SimulateOnePassage(benchmark::State& state) {
   runReplay(state, "scenes/one_passage.json");
 }
 
 BENCHMARK(BM_SimulateShortPush)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_SimulateShortPushOpenLoop)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_SimulateShortPushNoStabilizer)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_SimulateOnePassage)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

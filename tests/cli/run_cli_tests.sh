@@ -222,18 +222,20 @@ expect_any() {  # expect_any DESCRIPTION -- COMMAND...: exit 0 or 1, output in $
   err=$(cat "$tmp/err")
   [ "$code" = 0 ] || [ "$code" = 1 ] || fail "$what: exit $code, expected 0 or 1; stderr: $err"
 }
-expect_any "simulate the corridor" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --out "$tmp/sim.json" --motion-out "$tmp/sim.motion.json" --quiet
-contains "simulate line" "$out" "corridor: "
+# The corridor's transfer, its release and the walk alone after it.
+expect 0 "simulate the corridor" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --out "$tmp/sim.json" --motion-out "$tmp/sim.motion.json" --quiet
+contains "simulate line" "$out" "corridor: upright, box at its goal"
 contains "simulate line speed" "$out" "x real time"
-contains "simulate warns of the mesh column" "$err" "warning: column: mesh obstacles are not simulated"
+case "$err" in *warning:*) fail "simulate warned: $err" ;; esac
+contains "the mesh column is simulated" "$(cat "$tmp/sim.json")" '"left_out": []'
 contains "simulation report format" "$(head -c 200 "$tmp/sim.json")" '"format": "pivot-simulation/1"'
-if [ "$code" = 0 ]; then
-  contains "passing report" "$(cat "$tmp/sim.json")" '"ok": true'
-else
-  contains "failing line" "$out" "FAILED: t = "
-  contains "failing report" "$(cat "$tmp/sim.json")" '"ok": false'
-fi
+contains "passing report" "$(cat "$tmp/sim.json")" '"ok": true'
 contains "closed loop by default" "$(cat "$tmp/sim.json")" '"closed_loop": true'
+contains "stabilizer by default" "$(cat "$tmp/sim.json")" '"stabilize": true'
+expect 1 "simulate without the stabilizer" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --no-stabilizer --out "$tmp/sim_stiff.json" --quiet
+contains "without the stabilizer it fails" "$out" "FAILED: t = "
+contains "without the stabilizer it falls" "$out" " s: fell: "
+contains "failing report" "$(cat "$tmp/sim_stiff.json")" '"ok": false'
 expect_any "simulate open loop" -- "$pivot" simulate tests/data/corridor.json "$tmp/c1.json" --open-loop --out "$tmp/sim_open.json" --quiet
 contains "open loop report" "$(cat "$tmp/sim_open.json")" '"closed_loop": false'
 expect 0 "render the simulated motion" -- "$pivot" render tests/data/corridor.json --motion "$tmp/sim.motion.json" --time 5 --size 160x120 --out "$tmp/sim.png"

@@ -4,11 +4,16 @@
 // same result; the progress callback can stop it; a motion that does not fit the robot is refused.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <filesystem>
+#include <fstream>
+
 #include "TestFiles.h"
 #include "collision/CollisionWorld.h"
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
 #include "optimize/PlanningRun.h"
+#include "plan/PlanJson.h"
 #include "scene/JsonReader.h"
 #include "scene/SceneJson.h"
 #include "simulate/MujocoScene.h"
@@ -103,6 +108,30 @@ TEST(Simulation, ClosedLoopKeepsTheStanceOnItsPlan) {
   EXPECT_EQ(simulationReportJson(open, settings, "s", "m")["settings"]["closed_loop"], false);
 }
 
+TEST(Simulation, WalkingAloneStandsOnlyWithTheBalanceStabilizer) {
+  // The hand-made corridor plan: a transfer, the release at 33.5 s, then a walk alone (sideways
+  // steps). Without the stabilizer the stiff robot rocks on its soles' edges from the release
+  // on and falls walking at 42.9 s; with it, it walks on.
+  const Scene scene = loadScene(test::testData("corridor.json"));
+  const Plan plan = loadPlan(test::testData("corridor_plan.json"));
+  const CollisionWorld world(scene);
+  MotionResult made = generateMotion(scene, plan, hrp2(), world);
+  ASSERT_TRUE(made.ok) << made.message;
+  Motion walk = std::move(made.motion);
+  while (walk.frames.size() > 2 && walk.frames.back().t > 50.0) walk.frames.pop_back();
+  PhysicsSettings settings = physicsFor(scene);
+  ASSERT_TRUE(settings.stabilize);
+  const SimulationResult steady = simulateMotion(hrp2(), scene, walk, settings);
+  settings.stabilize = false;
+  const SimulationResult stiff = simulateMotion(hrp2(), scene, walk, settings);
+  EXPECT_TRUE(steady.ok) << steady.failure;
+  EXPECT_LT(steady.max_tilt_deg, 12.0);  // the plan itself tilts the waist 7.6 deg at the release
+  EXPECT_FALSE(stiff.ok);
+  EXPECT_NE(stiff.failure.find("fell"), std::string::npos) << stiff.failure;
+  EXPECT_GT(stiff.failure_t, 33.5);  // after the release
+  EXPECT_EQ(simulationReportJson(stiff, settings, "s", "m")["settings"]["stabilize"], false);
+}
+
 TEST(Simulation, TooHeavyABoxIsLost) {
   const ShortPush& p = shortPush();
   PhysicsSettings settings = physicsFor(p.scene);
@@ -175,7 +204,35 @@ TEST(MujocoScene, DescribesRobotBoxFloorAndObstacles) {
   scene.obstacles.push_back({"wall", wall, Json::object()});
   MeshObstacle mesh;
   mesh.file = "column.obj";
+  mesh.resolved = test::sourceFile("assets/meshes/column.obj");
+  mesh.pose = {3.0, 1.0, 0.5};
   scene.obstacles.push_back({"column", mesh, Json::object()});
+  // Two pieces in one file: a cube, and an L-shaped block that is not convex.
+  const std::filesystem::path pieces =
+      std::filesystem::temp_directory_path() / "pivot_mujoco_pieces.obj";
+  {
+    std::ofstream obj(pieces);
+    const auto prism = [&](const std::vector<std::array<double, 2>>& outline, int first) {
+      // A prism 1 m high over a counter-clockwise outline: bottom, top, sides as quads.
+      for (const auto& p : outline) obj << "v " << p[0] << " " << p[1] << " 0\n";
+      for (const auto& p : outline) obj << "v " << p[0] << " " << p[1] << " 1\n";
+      const int n = static_cast<int>(outline.size());
+      for (int k = 1; k + 1 < n; ++k)
+        obj << "f " << first << " " << first + k + 1 << " " << first + k << "\n";
+      for (int k = 1; k + 1 < n; ++k)
+        obj << "f " << first + n << " " << first + n + k << " " << first + n + k + 1 << "\n";
+      for (int k = 0; k < n; ++k) {
+        const int a = first + k, b = first + (k + 1) % n;
+        obj << "f " << a << " " << b << " " << b + n << " " << a + n << "\n";
+      }
+    };
+    prism({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 1);
+    prism({{3, 0}, {5, 0}, {5, 1}, {4, 1}, {4, 2}, {3, 2}}, 9);
+  }
+  MeshObstacle twoPieces;
+  twoPieces.file = "pieces.obj";
+  twoPieces.resolved = pieces;
+  scene.obstacles.push_back({"pieces", twoPieces, Json::object()});
   const MujocoScene m = buildMujocoScene(hrp2(), scene, PhysicsSettings{});
   auto count = [&](const std::string& what) {
     std::size_t n = 0;
@@ -193,8 +250,13 @@ TEST(MujocoScene, DescribesRobotBoxFloorAndObstacles) {
         return massive;
       }());
   EXPECT_EQ(count("name=\"obstacle:wall\""), 1u);
+  // The column and the cube as convex meshes; the L-shaped piece left out, and said.
+  EXPECT_EQ(count("name=\"obstacle:column:0\" type=\"mesh\""), 1u);
+  EXPECT_EQ(count("name=\"obstacle:pieces:0\" type=\"mesh\""), 1u);
+  EXPECT_EQ(count("name=\"obstacle:pieces:1\""), 0u);
   ASSERT_EQ(m.left_out.size(), 1u);
-  EXPECT_EQ(m.left_out[0], "column: mesh obstacles are not simulated");
+  EXPECT_EQ(m.left_out[0].rfind("pieces piece 2: not convex", 0), 0u) << m.left_out[0];
+  std::filesystem::remove(pieces);
 }
 
 }  // namespace
