@@ -49,7 +49,8 @@ add_library(pivot_planner
   motion/MotionGenerator.cpp
   robot/RobotModel.cpp
   robot/Kinematics.cpp
-  robot/Hrp2.cpp
+  robot/RobotProfile.cpp
+  robot/Standing.cpp
   robot/RobotBody.cpp
   export/MotionTables.cpp
   export/PlanCsv.cpp

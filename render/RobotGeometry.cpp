@@ -2,8 +2,8 @@
 
 #include "Palette.h"
 
-#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
+#include "robot/Standing.h"
 
 namespace pivot::render {
 
@@ -70,7 +70,7 @@ void RobotGeometry::build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawL
 namespace pivot::render {
 
 Eigen::VectorXd standingConfiguration(const RobotModel& model) {
-  if (hasHrp2Joints(model)) return halfSittingPose(model);
+  if (model.profile()) return standingPose(model);
   return Eigen::VectorXd::Zero(model.dof())
       .cwiseMax(model.lowerLimits())
       .cwiseMin(model.upperLimits());

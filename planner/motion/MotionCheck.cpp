@@ -10,9 +10,9 @@
 #include "motion/BoxHold.h"
 #include "motion/Fixed.h"
 #include "motion/ZmpPreviewControl.h"
-#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
 #include "robot/RobotBody.h"
+#include "robot/Standing.h"
 
 namespace pivot {
 
@@ -49,10 +49,10 @@ std::vector<bool> linksInContact(const Scene& scene, const CollisionWorld& world
   std::vector<bool> touching(model.links().size(), false);
   const int hands[2] = {model.linkIndex(motion.links.left_hand),
                         model.linkIndex(motion.links.right_hand)};
-  if (!hasHrp2Joints(model) || motion.joint_names != model.jointNames() ||
+  if (!model.profile() || motion.joint_names != model.jointNames() ||
       frame.q.size() != model.dof() || hands[0] < 0 || hands[1] < 0)
     return touching;
-  const RobotBody body = hrp2Body(model);
+  const RobotBody body = standingBody(model);
   Solid box;
   box.size = {scene.object_sx, scene.object_sy, scene.object_sz};
   box.pose = frame.object;
@@ -136,9 +136,9 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
   std::vector<Eigen::Isometry3d> poses;
   // Where the hands hold the box, per grasped frame, for its forces in the ZMP.
   std::vector<std::optional<std::array<Eigen::Vector3d, 2>>> handsAt(n);
-  // The links' shapes in 3D; pairs that touch in half-sitting are not self-contact, and the
+  // The links' shapes in 3D; pairs that touch standing are not self-contact, and the
   // hands (the links from the wrist on, whose frames hold the box) may touch the box.
-  const RobotBody body = hrp2Body(model);
+  const RobotBody body = standingBody(model);
   const std::vector<bool> holding = wristsOn(model, body, {hands[0], hands[1]});
   Solid boxSolid;
   boxSolid.size = {scene.object_sx, scene.object_sy, scene.object_sz};

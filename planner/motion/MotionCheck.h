@@ -75,7 +75,7 @@ struct MotionCheckReport {
 /// of the box). The box is checked at every frame where it moved more than a millimetre, the
 /// soles where they moved. At every frame it also measures, in 3D, the links' collision shapes
 /// touching the obstacles, the box and each other (RobotBody); those fail the motion when
-/// link_contacts_fail (the default). `model` must be HRP-2-like (halfSittingPose).
+/// link_contacts_fail (the default). `model` must have a profile (RobotProfile).
 /// `keepGoing`, when given, is asked now and then with the share of frames checked; when it
 /// says no, the report so far is returned with ok false and message "stopped".
 MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,

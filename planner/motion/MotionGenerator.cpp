@@ -9,18 +9,14 @@
 #include "collision/CollisionWorld.h"
 #include "motion/BoxHold.h"
 #include "motion/Fixed.h"
-#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
+#include "robot/Standing.h"
 
 namespace pivot {
 
 namespace {
 
-// Joints the IK never moves: the head (it only looks) and the one-joint grippers (closed on
-// the box by force, not by position).
-constexpr const char* kLockedJoints[] = {"HEAD_JOINT0", "HEAD_JOINT1", "RARM_JOINT6",
-                                         "LARM_JOINT6"};
-// Iterations of the first solve, from the half-sitting posture at the waist's height.
+// Iterations of the first solve, from the standing posture at the waist's height.
 constexpr int kInitialIterations = 400;
 // The feet and the CoM must come out of every solve this exact, m.
 constexpr double kExactTolerance = 1e-7;
@@ -446,35 +442,26 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   }
 
   // 3. Every frame by the prioritized IK, warm-started from the frame before.
-  const Eigen::VectorXd halfSitting = halfSittingPose(model);
-  std::vector<int> locked;
-  for (const char* name : kLockedJoints) {
-    const int j = model.jointIndex(name);
-    if (j >= 0 && model.joints()[static_cast<std::size_t>(j)].qIndex >= 0)
-      locked.push_back(model.joints()[static_cast<std::size_t>(j)].qIndex);
-  }
-  WholeBodyIk ik(model, halfSitting, locked, settings.ik);
+  // The profile's locked joints (a head that only looks, grippers closed on the box by force)
+  // stay at their standing values.
+  const RobotProfile& profile = profileOf(model);
+  const Eigen::VectorXd halfSitting = profile.standing;
+  WholeBodyIk ik(model, halfSitting, profile.locked, settings.ik);
   // The feet, the CoM and the upright waist fix the legs; the posture is the upper body's.
   Eigen::VectorXd postureWeights = Eigen::VectorXd::Ones(model.dof());
-  for (int j = 0; j < model.dof(); ++j) {
-    const std::string& name = model.jointNames()[static_cast<std::size_t>(j)];
-    if (name.rfind("RLEG", 0) == 0 || name.rfind("LLEG", 0) == 0) postureWeights[j] = 0.0;
-  }
+  for (int j : profile.legs) postureWeights[j] = 0.0;
   ik.setPostureWeights(postureWeights);
   Eigen::VectorXd costs = Eigen::VectorXd::Ones(model.dof());
-  for (const auto& [name, cost] :
-       {std::pair<const char*, double>{"CHEST_JOINT0", settings.chest_yaw_cost},
-        {"CHEST_JOINT1", settings.chest_pitch_cost}}) {
-    const int j = model.jointIndex(name);
-    if (j >= 0 && model.joints()[static_cast<std::size_t>(j)].qIndex >= 0)
-      costs[model.joints()[static_cast<std::size_t>(j)].qIndex] = cost;
-  }
+  if (profile.chest_yaw >= 0) costs[profile.chest_yaw] = settings.chest_yaw_cost;
+  if (profile.chest_pitch >= 0) costs[profile.chest_pitch] = settings.chest_pitch_cost;
   ik.setJointCosts(costs);
   const std::array<int, 4>& links = ik.frameLinks();
   std::vector<std::optional<HandPress>> presses;  // per frame
 
   Motion& motion = result.motion;
   motion.robot = scene.robot.model;
+  motion.links = {profile.sole_names[0], profile.sole_names[1], profile.hand_names[0],
+                  profile.hand_names[1]};
   motion.dt = settings.dt;
   motion.box_mass_kg = scene.object_mass;
   motion.joint_names = model.jointNames();
@@ -484,13 +471,12 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   presses.reserve(static_cast<std::size_t>(frameCount));
 
   Eigen::Isometry3d base = solePose(stanceCenter(timeline.start));
-  base.translation().z() = kHrp2HalfSittingWaistHeight;
+  base.translation().z() = profile.waist_height;
   Eigen::VectorXd q = halfSitting;
   // Free hands hang below the shoulders, in the waist's frame: inside the walking footprint
   // (half-sitting's shoulder roll would hold the wrists out over its edge).
   std::array<Eigen::Vector3d, 2> restInWaist{};
-  const std::array<int, 2> shoulders = {model.linkIndex("LARM_LINK0"),
-                                        model.linkIndex("RARM_LINK0")};
+  const std::array<int, 2>& shoulders = profile.shoulders;
   std::array<Eigen::Vector3d, 2> handStart{};  // where a reach or a leave began
   std::size_t cursor = 0;
   std::size_t startedInterval = static_cast<std::size_t>(-1);
@@ -498,10 +484,10 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   targets.posture = halfSitting;
   // Kept clear while the hands are at the box: the elbows of the chest, the knees and wrists of
   // the box.
-  const int chest = model.linkIndex("CHEST_LINK1");
-  const std::array<int, 2> elbows = {model.linkIndex("LARM_LINK3"), model.linkIndex("RARM_LINK3")};
-  const std::array<int, 2> wrists = {model.linkIndex("LARM_LINK5"), model.linkIndex("RARM_LINK5")};
-  const std::array<int, 2> knees = {model.linkIndex("LLEG_LINK3"), model.linkIndex("RLEG_LINK3")};
+  const int chest = profile.chest;
+  const std::array<int, 2>& elbows = profile.elbows;
+  const std::array<int, 2>& wrists = profile.wrists;
+  const std::array<int, 2>& knees = profile.knees;
   for (int i = 0; i < frameCount; ++i) {
     if (i % 100 == 0 && !share(0.1, 0.78)(static_cast<double>(i) / frameCount)) {
       result.stopped = true;

@@ -110,7 +110,7 @@ HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings
 /// the box as it advances, the box set down and released at each regrasp, the transit walked,
 /// the box grasped again; the CoM from ZMP preview control and every frame from the
 /// prioritized IK. The result is checked (MotionCheck) and refused if any check fails.
-/// `model` must be HRP-2-like (halfSittingPose, sole and hand frames).
+/// `model` must have a profile (RobotProfile: the standing posture, the links' roles).
 /// Told now and then how much of the work is done (0 to 1); returning false stops it.
 using MotionProgress = std::function<bool(double done)>;
 MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotModel& model,

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "robot/Standing.h"
 #include "scene/JsonReader.h"
 
 namespace pivot {
@@ -40,12 +41,8 @@ Eigen::Vector3d WholeBodyIk::palmNormalInHand(int hand) {
 WholeBodyIk::WholeBodyIk(const RobotModel& model, const Eigen::VectorXd& halfSitting,
                          std::vector<int> locked, const WholeBodyIkSettings& settings)
     : model_(model), halfSitting_(halfSitting), settings_(settings) {
-  const char* names[4] = {"left_sole", "right_sole", "left_hand", "right_hand"};
-  for (int i = 0; i < 4; ++i) {
-    frames_[static_cast<std::size_t>(i)] = model.linkIndex(names[i]);
-    if (frames_[static_cast<std::size_t>(i)] < 0)
-      throw InputError(std::string("robot model: no link '") + names[i] + "' for the IK");
-  }
+  const RobotProfile& profile = profileOf(model);
+  frames_ = {profile.soles[0], profile.soles[1], profile.hands[0], profile.hands[1]};
   if (halfSitting_.size() != model.dof())
     throw InputError("whole-body IK: the reference posture has " +
                      std::to_string(halfSitting_.size()) + " values for " +

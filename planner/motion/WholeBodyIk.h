@@ -96,8 +96,8 @@ struct WholeBodyIkReport {
 /// re-solved. One solver per thread; it reuses its storage from one solve to the next.
 class WholeBodyIk {
  public:
-  /// `model` needs the links left_sole, right_sole, left_hand, right_hand (InputError if not)
-  /// and must outlive the solver; `halfSitting` is the default posture. `locked` joints
+  /// `model` needs a profile, whose soles and hands the IK places (InputError if not), and
+  /// must outlive the solver; `halfSitting` is the default posture. `locked` joints
   /// (q indices) never move.
   WholeBodyIk(const RobotModel& model, const Eigen::VectorXd& halfSitting,
               std::vector<int> locked = {}, const WholeBodyIkSettings& settings = {});

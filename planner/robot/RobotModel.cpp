@@ -240,7 +240,11 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf) {
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) fail(source, "cannot read the file");
-  return parse(text.str(), urdf.parent_path(), source);
+  RobotModel model = parse(text.str(), urdf.parent_path(), source);
+  if (const std::filesystem::path profile = profileFileFor(urdf);
+      std::filesystem::is_regular_file(profile, error))
+    model.profile_ = loadRobotProfile(profile, model);
+  return model;
 }
 
 RobotModel RobotModel::parse(const std::string& xml, const std::filesystem::path& folder,
@@ -256,6 +260,7 @@ RobotModel RobotModel::parse(const std::string& xml, const std::filesystem::path
     fail(source, "not a valid URDF (urdfdom could not build a robot from it)");
 
   RobotModel model;
+  model.source_ = source;
   ModelBuilder builder(*urdf, folder, source, std::move(jointOrder));
   builder.addSubtree(*urdf->getRoot(), -1, model.links_, model.joints_);
 

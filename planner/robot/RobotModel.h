@@ -2,10 +2,13 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
+
+#include "robot/RobotProfile.h"
 
 namespace pivot {
 
@@ -65,8 +68,9 @@ struct RobotJoint {
 /// joints appear in the file), and movable joints take their q index in that same order.
 class RobotModel {
  public:
-  /// Reads a URDF file. Throws InputError "file: what is wrong" for a missing or unreadable file,
-  /// malformed XML, an invalid URDF, a missing mesh file or an unsupported joint type.
+  /// Reads a URDF file, and its profile when profileFileFor(urdf) exists. Throws InputError
+  /// "file: what is wrong" for a missing or unreadable file, malformed XML, an invalid URDF, a
+  /// missing mesh file, an unsupported joint type or a profile that does not fit the model.
   static RobotModel load(const std::filesystem::path& urdf);
   /// Parses URDF text; mesh names are resolved against `folder` and errors name `source`.
   static RobotModel parse(const std::string& xml, const std::filesystem::path& folder,
@@ -91,6 +95,12 @@ class RobotModel {
   /// Sum of the links' masses.
   double totalMass() const { return totalMass_; }
 
+  /// What the pipeline needs beyond the URDF (RobotProfile): load() reads the profile file
+  /// beside the URDF when there is one. Null when the model has none.
+  const RobotProfile* profile() const { return profile_ ? &*profile_ : nullptr; }
+  /// Where the model was read from (the URDF file, or parse's `source`).
+  const std::string& source() const { return source_; }
+
  private:
   RobotModel() = default;
 
@@ -100,6 +110,8 @@ class RobotModel {
   Eigen::VectorXd lower_;
   Eigen::VectorXd upper_;
   double totalMass_ = 0.0;
+  std::optional<RobotProfile> profile_;
+  std::string source_;
 };
 
 }  // namespace pivot

@@ -199,6 +199,12 @@ contains "motion warns of link contacts" "$err" "warning: links touch obstacles 
 expect 0 "motion again" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c1.json" --no-timings
 expect 0 "motion once more" -- "$pivot" motion tests/data/corridor.json tests/data/corridor_plan.json --out "$tmp/c2.json" --no-timings
 cmp -s "$tmp/c1.json" "$tmp/c2.json" || fail "same plan, different motion files"
+# A URDF without a profile beside it can be drawn, not moved.
+sed "s|\"robot\": {|\"robot\": {\"model\": \"$src/assets/robots/test_arm.urdf\", |" tests/data/corridor.json >"$tmp/arm.json"
+grep -q test_arm "$tmp/arm.json" || fail "the arm scene names no test_arm"
+expect 2 "motion for a robot without a profile" -- "$pivot" motion "$tmp/arm.json" tests/data/corridor_plan.json --out "$tmp/arm.motion.json"
+contains "no profile message" "$err" "test_arm.urdf: the robot has no profile: expected "
+contains "no profile names the file" "$err" "test_arm.profile.json"
 # pivot render --video: the playback of a motion through ffmpeg, whole and in place; without
 # ffmpeg a clear refusal and no file.
 expect 0 "video of a motion" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --motion "$tmp/c1.json" --video "$tmp/c1.mp4" --size 160x96 --speed 40 --fps 10

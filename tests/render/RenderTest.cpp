@@ -16,8 +16,8 @@
 #include "render/RobotGeometry.h"
 #include "render/SceneRenderer.h"
 #include "render/TopCamera.h"
-#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
+#include "robot/Standing.h"
 #include "scene/SceneJson.h"
 
 namespace pivot::render {
@@ -231,8 +231,8 @@ TEST(SceneRenderer, LinksInContactAreRedAndTheLegendSaysSo) {
   const RobotModel model = RobotModel::load(test::sourceFile("assets/hrp2/hrp2.urdf"));
   const RobotGeometry geometry(model);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation() << 1.0, 1.0, kHrp2HalfSittingWaistHeight;
-  const auto poses = forwardKinematics(model, base, halfSittingPose(model));
+  base.translation() << 1.0, 1.0, model.profile()->waist_height;
+  const auto poses = forwardKinematics(model, base, standingPose(model));
   std::vector<bool> contacts(model.links().size(), false);
   contacts[static_cast<std::size_t>(model.linkIndex("CHEST_LINK1"))] = true;
 

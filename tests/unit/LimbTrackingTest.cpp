@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "TestFiles.h"
-#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
+#include "robot/Standing.h"
 #include "simulate/LimbTracking.h"
 
 namespace pivot {
@@ -27,7 +27,7 @@ std::vector<int> ends() {
 
 Eigen::Isometry3d standingBase() {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation() = Eigen::Vector3d(0.0, 0.0, kHrp2HalfSittingWaistHeight);
+  base.translation() = Eigen::Vector3d(0.0, 0.0, hrp2().profile()->waist_height);
   return base;
 }
 
@@ -45,7 +45,7 @@ TEST(LimbTracking, LimbsAreTheChainsUpToWhereTheyMeet) {
 
 TEST(LimbTracking, EndsInPlaceLeaveTheJointsAlone) {
   LimbTracking limbs(hrp2(), ends());
-  const Eigen::VectorXd start = halfSittingPose(hrp2());
+  const Eigen::VectorXd start = standingPose(hrp2());
   const Eigen::Isometry3d base = standingBase();
   const std::vector<Eigen::Isometry3d> poses = forwardKinematics(hrp2(), base, start);
   std::vector<std::optional<Eigen::Isometry3d>> targets;
@@ -57,7 +57,7 @@ TEST(LimbTracking, EndsInPlaceLeaveTheJointsAlone) {
 
 TEST(LimbTracking, BringsTheEndsBackFromAMovedWaist) {
   LimbTracking limbs(hrp2(), ends());
-  const Eigen::VectorXd start = halfSittingPose(hrp2());
+  const Eigen::VectorXd start = standingPose(hrp2());
   const std::vector<Eigen::Isometry3d> poses = forwardKinematics(hrp2(), standingBase(), start);
   std::vector<std::optional<Eigen::Isometry3d>> targets;
   for (int e : ends()) targets.emplace_back(poses[static_cast<std::size_t>(e)]);
@@ -95,7 +95,7 @@ TEST(LimbTracking, BringsTheEndsBackFromAMovedWaist) {
 
 TEST(LimbTracking, LimbsWithoutATargetKeepTheirJoints) {
   LimbTracking limbs(hrp2(), ends());
-  const Eigen::VectorXd start = halfSittingPose(hrp2());
+  const Eigen::VectorXd start = standingPose(hrp2());
   const std::vector<Eigen::Isometry3d> poses = forwardKinematics(hrp2(), standingBase(), start);
   std::vector<std::optional<Eigen::Isometry3d>> targets(4);
   targets[0] = poses[static_cast<std::size_t>(ends()[0])];

@@ -22,9 +22,9 @@
 #include "optimize/PlanningRun.h"
 #include "plan/MotionTime.h"
 #include "plan/PlanJson.h"
-#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
 #include "robot/RobotBody.h"
+#include "robot/Standing.h"
 #include "scene/SceneJson.h"
 
 namespace pivot {
@@ -293,7 +293,7 @@ void expectLinksClearOfObstaclesTheBoxAndEachOther(const Generated& gen) {
   ASSERT_TRUE(gen.result.ok) << gen.result.message;
   const Motion& m = gen.result.motion;
   const CollisionWorld world(gen.scene);
-  const RobotBody body = hrp2Body(hrp2());
+  const RobotBody body = standingBody(hrp2());
   const Links l = links();
   const std::vector<bool> holding = wristsOn(hrp2(), body, {l.hands[0], l.hands[1]});
   Solid box;

@@ -4,8 +4,8 @@
 
 #include "TestFiles.h"
 #include "collision/CollisionWorld.h"
-#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
+#include "robot/Standing.h"
 
 namespace pivot {
 namespace {
@@ -62,10 +62,10 @@ TEST(CollisionWorld, SolidTouchingNamesTheObstacleIn3D) {
 
 struct Hrp2Body {
   RobotModel model = RobotModel::load(test::sourceFile("assets/hrp2/hrp2.urdf"));
-  Eigen::VectorXd q = halfSittingPose(model);
+  Eigen::VectorXd q = standingPose(model);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> poses;
-  Hrp2Body() { base.translation() << 1.0, 2.0, kHrp2HalfSittingWaistHeight; }
+  Hrp2Body() { base.translation() << 1.0, 2.0, model.profile()->waist_height; }
   const std::vector<Eigen::Isometry3d>& at() {
     forwardKinematics(model, base, q, poses);
     return poses;
@@ -83,7 +83,7 @@ TEST(RobotBody, FindsTheLinkThatTouchesAnObstacle) {
   EXPECT_GT(body.shapeCount(), 20u);
   EXPECT_FALSE(body.obstacleContact(world, h.at()));
   // Standing just beside the post, the right foot is on it (the post is only 0.5 m tall).
-  h.base.translation() << 2.0, 2.2, kHrp2HalfSittingWaistHeight;
+  h.base.translation() << 2.0, 2.2, h.model.profile()->waist_height;
   const auto c = body.obstacleContact(world, h.at());
   ASSERT_TRUE(c);
   EXPECT_EQ(c->link.rfind("RLEG_", 0), 0u) << c->link;

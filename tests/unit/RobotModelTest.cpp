@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -12,9 +15,9 @@
 
 #include "TestFiles.h"
 #include "geometry/Random.h"
-#include "robot/Hrp2.h"
 #include "robot/Kinematics.h"
 #include "robot/RobotModel.h"
+#include "robot/Standing.h"
 #include "scene/JsonReader.h"
 
 namespace pivot {
@@ -254,7 +257,16 @@ TEST(Hrp2, HasThirtyJointsInHrp2Order) {
   const RobotModel robot = hrp2();
   EXPECT_EQ(robot.rootLink().name, "waist");
   EXPECT_EQ(robot.dof(), 30);
-  EXPECT_EQ(robot.jointNames(), hrp2JointNames());
+  std::vector<std::string> order;
+  for (const auto& [prefix, count] : {std::pair<const char*, int>{"RLEG", 6},
+                                      {"LLEG", 6},
+                                      {"CHEST", 2},
+                                      {"HEAD", 2},
+                                      {"RARM", 7},
+                                      {"LARM", 7}})
+    for (int i = 0; i < count; ++i)
+      order.push_back(prefix + std::string("_JOINT") + std::to_string(i));
+  EXPECT_EQ(robot.jointNames(), order);
   for (const char* frame : {"left_sole", "right_sole", "left_hand", "right_hand"})
     EXPECT_GE(robot.linkIndex(frame), 0) << frame;
   for (const RobotJoint& joint : robot.joints()) {
@@ -313,7 +325,7 @@ TEST(Hrp2, MassAndInertiasArePlausible) {
 
 TEST(Hrp2, HalfSittingFigures) {
   const RobotModel robot = hrp2();
-  const Eigen::VectorXd q = halfSittingPose(robot);
+  const Eigen::VectorXd q = standingPose(robot);
   EXPECT_TRUE((q.array() >= robot.lowerLimits().array()).all());
   EXPECT_TRUE((q.array() <= robot.upperLimits().array()).all());
   EXPECT_NEAR(q[robot.joints()[robot.jointIndex("RLEG_JOINT3")].qIndex], 50 * kDeg, 1e-12);
@@ -323,8 +335,8 @@ TEST(Hrp2, HalfSittingFigures) {
   const auto poses = forwardKinematics(robot, Eigen::Isometry3d::Identity(), q);
   const auto& left = poses[robot.linkIndex("left_sole")];
   const auto& right = poses[robot.linkIndex("right_sole")];
-  EXPECT_NEAR(-left.translation().z(), kHrp2HalfSittingWaistHeight, 1e-4);
-  EXPECT_NEAR(-right.translation().z(), kHrp2HalfSittingWaistHeight, 1e-4);
+  EXPECT_NEAR(-left.translation().z(), robot.profile()->waist_height, 1e-4);
+  EXPECT_NEAR(-right.translation().z(), robot.profile()->waist_height, 1e-4);
   EXPECT_TRUE(left.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-9));
   EXPECT_TRUE(right.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-9));
   EXPECT_NEAR(left.translation().y() - right.translation().y(), 0.19, 1e-9);
@@ -379,8 +391,65 @@ TEST(Hrp2, StandingStraightIsAsTallAsHrp2) {
   EXPECT_NEAR(bottom, ground, 1e-9);  // the soles' undersides are the lowest points
 }
 
-TEST(Hrp2, HalfSittingNeedsHrp2Joints) {
-  EXPECT_THROW(halfSittingPose(testArm()), InputError);
+TEST(Hrp2, HalfSittingNeedsAProfile) {
+  EXPECT_EQ(testArm().profile(), nullptr);
+  EXPECT_THROW(standingPose(testArm()), InputError);
+}
+
+TEST(RobotProfile, Hrp2sProfileNamesItsLinksAndJoints) {
+  const RobotModel robot = hrp2();
+  ASSERT_NE(robot.profile(), nullptr);
+  const RobotProfile& p = *robot.profile();
+  EXPECT_EQ(p.soles[0], robot.linkIndex("left_sole"));
+  EXPECT_EQ(p.hands[1], robot.linkIndex("right_hand"));
+  EXPECT_EQ(p.knees[0], robot.linkIndex("LLEG_LINK3"));
+  EXPECT_EQ(p.chest, robot.linkIndex("CHEST_LINK1"));
+  EXPECT_EQ(p.sole_names[1], "right_sole");
+  EXPECT_EQ(p.locked.size(), 4u);
+  EXPECT_EQ(p.chest_pitch, robot.joints()[robot.jointIndex("CHEST_JOINT1")].qIndex);
+  // The legs are derived: the twelve joints between the waist and the soles.
+  ASSERT_EQ(p.legs.size(), 12u);
+  for (int q : p.legs) {
+    const std::string& name = robot.jointNames()[static_cast<std::size_t>(q)];
+    EXPECT_TRUE(name.rfind("RLEG", 0) == 0 || name.rfind("LLEG", 0) == 0) << name;
+  }
+  EXPECT_DOUBLE_EQ(p.waist_height, 0.6487);
+}
+
+TEST(RobotProfile, ErrorsNameTheFileAndTheField) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pivot_profile_test";
+  std::filesystem::create_directories(dir);
+  const auto errorOf = [&](const std::string& text) -> std::string {
+    const std::filesystem::path file = dir / "hrp2.profile.json";
+    std::ofstream(file) << text;
+    try {
+      loadRobotProfile(file, hrp2());
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::ifstream in(test::sourceFile("assets/hrp2/hrp2.profile.json"));
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(errorOf(good), "");
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  const std::string knee = errorOf(replaced("\"LLEG_LINK3\"", "\"LLEG_KNEE\""));
+  EXPECT_NE(knee.find("hrp2.profile.json: links.knees[0]: the robot model has no link 'LLEG_KNEE'"),
+            std::string::npos)
+      << knee;
+  const std::string fixed = errorOf(replaced("\"CHEST_JOINT0\"", "\"left_sole_joint\""));
+  EXPECT_NE(fixed.find("joints.chest_yaw: joint 'left_sole_joint' does not move"),
+            std::string::npos)
+      << fixed;
+  const std::string format = errorOf(replaced("pivot-robot-profile/1", "pivot-robot-profile/9"));
+  EXPECT_NE(format.find("format: unknown format"), std::string::npos) << format;
+  const std::string posture = errorOf(replaced("\"RLEG_JOINT3\": 50", "\"RLEG_JOINT3\": \"bent\""));
+  EXPECT_NE(posture.find("standing.posture_deg.RLEG_JOINT3"), std::string::npos) << posture;
+  std::filesystem::remove_all(dir);
 }
 
 // Central differences of forward kinematics along each velocity direction.

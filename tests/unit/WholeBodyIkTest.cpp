@@ -7,7 +7,7 @@
 #include "TestFiles.h"
 #include "motion/FootstepPlanner.h"
 #include "motion/WholeBodyIk.h"
-#include "robot/Hrp2.h"
+#include "robot/Standing.h"
 #include "scene/JsonReader.h"
 
 namespace pivot {
@@ -20,8 +20,8 @@ const RobotModel& hrp2() {
 
 struct Robot {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  Eigen::VectorXd q = halfSittingPose(hrp2());
-  Robot() { base.translation() = Eigen::Vector3d(0.0, 0.0, kHrp2HalfSittingWaistHeight); }
+  Eigen::VectorXd q = standingPose(hrp2());
+  Robot() { base.translation() = Eigen::Vector3d(0.0, 0.0, hrp2().profile()->waist_height); }
 };
 
 WholeBodyTargets standing(double comHeight) {
@@ -40,7 +40,7 @@ Eigen::VectorXd legsFree() {
 }
 
 TEST(WholeBodyIk, FeetAndComExactAndHandsOnReachablePoints) {
-  WholeBodyIk ik(hrp2(), halfSittingPose(hrp2()));
+  WholeBodyIk ik(hrp2(), standingPose(hrp2()));
   ik.setPostureWeights(legsFree());
   Robot r;
   WholeBodyTargets t = standing(0.74);
@@ -63,7 +63,7 @@ TEST(WholeBodyIk, FeetAndComExactAndHandsOnReachablePoints) {
 }
 
 TEST(WholeBodyIk, HigherPrioritiesHoldWhenTheHandsCannotReach) {
-  WholeBodyIk ik(hrp2(), halfSittingPose(hrp2()));
+  WholeBodyIk ik(hrp2(), standingPose(hrp2()));
   ik.setPostureWeights(legsFree());
   Robot r;
   WholeBodyTargets t = standing(0.74);
@@ -80,7 +80,7 @@ TEST(WholeBodyIk, HigherPrioritiesHoldWhenTheHandsCannotReach) {
 }
 
 TEST(WholeBodyIk, JointsMoveAtMostTheirSpeedPerFrame) {
-  WholeBodyIk ik(hrp2(), halfSittingPose(hrp2()));
+  WholeBodyIk ik(hrp2(), standingPose(hrp2()));
   ik.setPostureWeights(legsFree());
   Robot r;
   WholeBodyTargets t = standing(0.74);
@@ -107,7 +107,7 @@ TEST(WholeBodyIk, JointsMoveAtMostTheirSpeedPerFrame) {
 }
 
 TEST(WholeBodyIk, PostureBringsTheUpperBodyBackWithoutMovingTheFeet) {
-  WholeBodyIk ik(hrp2(), halfSittingPose(hrp2()));
+  WholeBodyIk ik(hrp2(), standingPose(hrp2()));
   ik.setPostureWeights(legsFree());
   Robot r;
   const int chest = hrp2().joints()[hrp2().jointIndex("CHEST_JOINT1")].qIndex;
@@ -118,13 +118,13 @@ TEST(WholeBodyIk, PostureBringsTheUpperBodyBackWithoutMovingTheFeet) {
   WholeBodyIkReport report;
   for (int i = 0; i < 200; ++i) report = ik.solve(t, r.base, r.q);
   EXPECT_NEAR(r.q[chest], 0.0, 1e-3);
-  EXPECT_NEAR(r.q[shoulder], halfSittingPose(hrp2())[shoulder], 1e-3);
+  EXPECT_NEAR(r.q[shoulder], standingPose(hrp2())[shoulder], 1e-3);
   EXPECT_LT(report.feet_error, 1e-9);
   EXPECT_LT(report.com_error, 1e-9);
 }
 
 TEST(WholeBodyIk, ClearancesKeepLinksOutsideTheirPlanesWithTheHandsStillOnTheirPoints) {
-  WholeBodyIk ik(hrp2(), halfSittingPose(hrp2()));
+  WholeBodyIk ik(hrp2(), standingPose(hrp2()));
   ik.setPostureWeights(legsFree());
   const int elbow = hrp2().linkIndex("RARM_LINK3");
   const int chest = hrp2().linkIndex("CHEST_LINK1");
