@@ -13,7 +13,7 @@
 #include <sstream>
 #include <vector>
 
-#include "scene/JsonReader.h"
+#include "error/InputError.h"
 
 extern char** environ;
 

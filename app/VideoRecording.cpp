@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "VideoEncoder.h"
+#include "error/InputError.h"
 #include "plan/PlanPlayback.h"
-#include "scene/JsonReader.h"
 #include "trace/TraceReplay.h"
 
 namespace pivot::app {

@@ -6,8 +6,8 @@
 
 #include <png.h>
 
+#include "error/InputError.h"
 #include "scene/AtomicFile.h"
-#include "scene/JsonReader.h"
 
 namespace pivot::render {
 namespace {

@@ -176,6 +176,12 @@ add_test(NAME bench_gui_smoke
 add_test(NAME cli_tests
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:pivot> ${PROJECT_SOURCE_DIR})
 
+# The pipeline's layers: an include against their order does not compile (planner/CMakeLists.txt).
+find_path(PIVOT_EIGEN_INCLUDE_DIR Eigen/Core PATH_SUFFIXES eigen3 REQUIRED)
+add_test(NAME layers_wrong_way_include
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/wrong_way_include.sh ${CMAKE_CXX_COMPILER}
+          ${PROJECT_BINARY_DIR}/planner/stages ${PIVOT_EIGEN_INCLUDE_DIR})
+
 # Python tests (pytest): the module, and exports read by the csv module and networkx. -rs
 # prints why a test was skipped (the module's, in a build without it).
 if(PIVOT_PYTHON)

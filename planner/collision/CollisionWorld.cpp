@@ -8,7 +8,7 @@
 #include "collision/MeshLoader.h"
 #include "collision/RectDistance.h"
 #include "collision/SolidShape.h"
-#include "scene/JsonReader.h"
+#include "error/InputError.h"
 
 namespace pivot {
 

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <string>
 
+#include "error/InputError.h"
 #include "scene/InputLimits.h"
-#include "scene/JsonReader.h"
 
 namespace pivot {
 

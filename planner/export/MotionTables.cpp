@@ -5,8 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "error/InputError.h"
 #include "robot/Kinematics.h"
-#include "scene/JsonReader.h"
 #include "scene/NumberText.h"
 
 namespace pivot {

@@ -6,8 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "error/InputError.h"
 #include "robot/Standing.h"
-#include "scene/JsonReader.h"
 
 namespace pivot {
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "scene/JsonReader.h"
+#include "error/InputError.h"
 
 namespace pivot {
 namespace {

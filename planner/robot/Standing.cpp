@@ -1,7 +1,7 @@
 #include "robot/Standing.h"
 
+#include "error/InputError.h"
 #include "robot/Kinematics.h"
-#include "scene/JsonReader.h"
 
 namespace pivot {
 

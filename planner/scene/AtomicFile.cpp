@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "scene/JsonReader.h"
+#include "error/InputError.h"
 
 namespace pivot {
 namespace {

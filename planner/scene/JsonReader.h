@@ -3,23 +3,17 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "error/InputError.h"
 #include "geometry/Pose2.h"
 
 namespace pivot {
 
 /// JSON documents keep their key order, so a file saved again reads like the one loaded.
 using Json = nlohmann::ordered_json;
-
-/// Bad input: the message names the file, the JSON path and what is wrong.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Parses JSON text; malformed text throws InputError with "file:line:column: ...".
 Json parseJsonText(const std::string& text, const std::string& file);

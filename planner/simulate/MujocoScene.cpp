@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "collision/MeshLoader.h"
-#include "scene/JsonReader.h"
+#include "error/InputError.h"
 #include "scene/XmlText.h"
 
 namespace pivot {

@@ -12,9 +12,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include "error/InputError.h"
 #include "motion/FootstepPlanner.h"
 #include "robot/Kinematics.h"
-#include "scene/JsonReader.h"
 #include "simulate/BalanceStabilizer.h"
 #include "simulate/LimbTracking.h"
 #include "simulate/MujocoScene.h"
