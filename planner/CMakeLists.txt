@@ -61,7 +61,8 @@ pivot_stage(regrasp USES plan steering roadmap trace SOURCES
   regrasp/WalkRound.cpp regrasp/RegraspPlanner.cpp)
 pivot_stage(optimize USES regrasp SOURCES optimize/PlanOptimizer.cpp optimize/PlanningRun.cpp)
 pivot_stage(robot USES collision LIBRARIES fcl urdfdom::urdfdom_model SOURCES
-  robot/RobotModel.cpp robot/Kinematics.cpp robot/RobotProfile.cpp robot/Standing.cpp
+  robot/RobotModel.cpp robot/Kinematics.cpp robot/RobotProfile.cpp robot/SceneRobot.cpp
+  robot/Standing.cpp
   robot/RobotBody.cpp)
 pivot_stage(motion USES plan robot LIBRARIES fcl SOURCES
   motion/PivotingSequence.cpp motion/ZmpPreviewControl.cpp motion/FootstepPlanner.cpp

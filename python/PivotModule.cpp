@@ -6,6 +6,7 @@
 
 #include "Bindings.h"
 #include "collision/SceneCheck.h"
+#include "robot/SceneRobot.h"
 #include "scene/SceneJson.h"
 
 namespace pivot::python {
@@ -15,11 +16,7 @@ py::object toPython(const Json& value) {
 }
 
 std::shared_ptr<const RobotModel> sceneRobot(const Scene& scene) {
-  const auto urdf = resolveScenePath(scene, scene.robot.model);
-  if (!urdf)
-    throw InputError(scene.source.string() + ": robot.model: file '" + scene.robot.model +
-                     "' not found");
-  return std::make_shared<const RobotModel>(RobotModel::load(*urdf));
+  return std::make_shared<const RobotModel>(loadSceneRobot(scene));
 }
 
 std::vector<std::filesystem::path> projectDirs() {

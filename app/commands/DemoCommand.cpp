@@ -14,6 +14,7 @@
 #include "render/Png.h"
 #include "render/RobotGeometry.h"
 #include "render/SceneRenderer.h"
+#include "robot/SceneRobot.h"
 #include "scene/AtomicFile.h"
 #include "scene/SceneJson.h"
 #include "simulate/PhysicsReplay.h"
@@ -88,13 +89,14 @@ int runDemo(const DemoArgs& args) {
             << (out / "plan.json").string() << ")\n";
 
   // Whole-body motion.
-  const auto urdf = resolveScenePath(scene, scene.robot.model);
-  if (!urdf) {
-    std::cerr << scene.source.string() << ": robot.model: file '" << scene.robot.model
-              << "' not found\n";
+  std::optional<RobotModel> robot;
+  try {
+    robot = loadSceneRobot(scene);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
     return kBadInput;
   }
-  const RobotModel model = RobotModel::load(*urdf);
+  const RobotModel& model = *robot;
   const MotionResult motion = generateMotion(scene, plan, model, loaded->world);
   if (!motion.ok) {
     std::cout << "the plan cannot be executed: " << motion.message << "\n";

@@ -10,6 +10,7 @@
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
 #include "robot/RobotModel.h"
+#include "robot/SceneRobot.h"
 #include "scene/AtomicFile.h"
 #include "scene/SceneJson.h"
 
@@ -35,10 +36,7 @@ int runMotion(const MotionArgs& args) {
   try {
     checkWritable(args.out);
     plan = loadPlan(args.plan);
-    const auto urdf = resolveScenePath(scene, scene.robot.model);
-    if (!urdf)
-      throw InputError(args.scene + ": robot.model: file '" + scene.robot.model + "' not found");
-    model = RobotModel::load(*urdf);
+    model = loadSceneRobot(scene);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;

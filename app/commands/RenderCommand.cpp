@@ -14,6 +14,7 @@
 #include "plan/PlanValidator.h"
 #include "render/OffscreenView.h"
 #include "render/Png.h"
+#include "robot/SceneRobot.h"
 #include "scene/AtomicFile.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceJson.h"
@@ -237,11 +238,8 @@ int runRender(const RenderArgs& args) {
       return kBadInput;
     }
   } else if (plan && (args.time || !args.video.empty()) && layers.has(render::Layer::Robot)) {
-    const auto urdf = resolveScenePath(scene, scene.robot.model);
     try {
-      if (!urdf)
-        throw InputError(args.scene + ": robot.model: file '" + scene.robot.model + "' not found");
-      model = RobotModel::load(*urdf);
+      model = loadSceneRobot(scene);
     } catch (const InputError& e) {
       std::cerr << "pivot render: warning: " << e.what() << "; drawing the robot's footprint\n";
     }

@@ -19,6 +19,7 @@
 #include "plan/PlanJson.h"
 #include "render/Palette.h"
 #include "render/RoadmapGeometry.h"
+#include "robot/SceneRobot.h"
 #include "scene/SceneJson.h"
 #include "simulate/SimulationReport.h"
 #include "trace/TraceJson.h"
@@ -203,14 +204,12 @@ void GuiApp::afterChange() {
   }
   // The robot model, for playback; its footprint stands in when it cannot be read.
   if (!robot_) {
-    if (const auto urdf = resolveScenePath(s, s.robot.model)) {
-      try {
-        robot_ = RobotModel::load(*urdf);
-        robotGeometry_ = std::make_unique<render::RobotGeometry>(*robot_);
-      } catch (const InputError&) {
-        robot_.reset();
-        robotGeometry_.reset();
-      }
+    try {
+      robot_ = loadSceneRobot(s);
+      robotGeometry_ = std::make_unique<render::RobotGeometry>(*robot_);
+    } catch (const InputError&) {
+      robot_.reset();
+      robotGeometry_.reset();
     }
   }
 }

@@ -247,6 +247,13 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf) {
   return model;
 }
 
+RobotModel RobotModel::load(const std::filesystem::path& urdf,
+                            const std::filesystem::path& profile) {
+  RobotModel model = load(urdf);
+  model.profile_ = loadRobotProfile(profile, model);
+  return model;
+}
+
 RobotModel RobotModel::parse(const std::string& xml, const std::filesystem::path& folder,
                              const std::string& source) {
   std::unordered_map<std::string, int> jointOrder = readJointOrder(xml, source);

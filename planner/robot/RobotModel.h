@@ -72,6 +72,8 @@ class RobotModel {
   /// "file: what is wrong" for a missing or unreadable file, malformed XML, an invalid URDF, a
   /// missing mesh file, an unsupported joint type or a profile that does not fit the model.
   static RobotModel load(const std::filesystem::path& urdf);
+  /// The same with the profile read from `profile` instead of from beside the URDF.
+  static RobotModel load(const std::filesystem::path& urdf, const std::filesystem::path& profile);
   /// Parses URDF text; mesh names are resolved against `folder` and errors name `source`.
   static RobotModel parse(const std::string& xml, const std::filesystem::path& folder,
                           const std::string& source = "URDF text");

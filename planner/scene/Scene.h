@@ -47,6 +47,8 @@ struct Obstacle {
 
 struct RobotSpec {
   std::string model = "assets/hrp2/hrp2.urdf";
+  /// The robot's profile (pivot-robot-profile/1); empty: the one beside the URDF.
+  std::string profile;
   double depth = 0.36;  ///< footprint along the facing direction x
   double width = 0.62;  ///< footprint across
   double height = 1.54;

@@ -139,6 +139,7 @@ void moveScene(Scene& scene, const std::filesystem::path& file) {
     name = std::filesystem::absolute(*now, ec).lexically_normal().string();
   };
   rebase(scene.robot.model);
+  rebase(scene.robot.profile);
   for (Obstacle& o : scene.obstacles)
     if (auto* m = std::get_if<MeshObstacle>(&o.shape)) rebase(m->file);
   scene.source = file;
@@ -195,6 +196,7 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
     r->expectObject();
     given("robot");
     if (auto m = r->find("model")) scene.robot.model = m->string(), given("robot.model");
+    if (auto p = r->find("profile")) scene.robot.profile = p->string(), given("robot.profile");
     if (auto f = r->find("footprint")) {
       f->expectArray(2);
       scene.robot.depth = size(f->at(0), kBodySize);
@@ -255,7 +257,7 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
     if (!e.empty()) scene.extra[key] = e;
   };
   keepSection("object", {"size", "mass", "friction"});
-  keepSection("robot", {"model", "footprint", "height", "grasp_gap"});
+  keepSection("robot", {"model", "profile", "footprint", "height", "grasp_gap"});
   keepSection("planner",
               {"turning_radius", "seed", "time_limit_s", "walk_turning_radius", "walk_linear_max"});
   return scene;
@@ -285,6 +287,7 @@ Json sceneToJson(const Scene& scene) {
   const RobotSpec& r0 = defaults.robot;
   Json robot = Json::object();
   if (keep("robot.model", r.model != r0.model)) robot["model"] = r.model;
+  if (keep("robot.profile", r.profile != r0.profile)) robot["profile"] = r.profile;
   if (keep("robot.footprint", r.depth != r0.depth || r.width != r0.width))
     robot["footprint"] = Json::array({r.depth, r.width});
   if (keep("robot.height", r.height != r0.height)) robot["height"] = r.height;

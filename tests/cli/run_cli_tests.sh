@@ -205,6 +205,14 @@ grep -q test_arm "$tmp/arm.json" || fail "the arm scene names no test_arm"
 expect 2 "motion for a robot without a profile" -- "$pivot" motion "$tmp/arm.json" tests/data/corridor_plan.json --out "$tmp/arm.motion.json"
 contains "no profile message" "$err" "test_arm.urdf: the robot has no profile: expected "
 contains "no profile names the file" "$err" "test_arm.profile.json"
+# The scene can name the profile: the same one from elsewhere makes the same motion.
+cp assets/hrp2/hrp2.profile.json "$tmp/same.profile.json"
+sed "s|\"robot\": {|\"robot\": {\"profile\": \"$tmp/same.profile.json\", |" tests/data/corridor.json >"$tmp/profiled.json"
+expect 0 "motion with the scene's profile" -- "$pivot" motion "$tmp/profiled.json" tests/data/corridor_plan.json --out "$tmp/profiled.motion.json" --no-timings
+cmp -s "$tmp/c1.json" "$tmp/profiled.motion.json" || fail "the same profile named by the scene made another motion"
+sed "s|\"robot\": {|\"robot\": {\"profile\": \"nowhere.profile.json\", |" tests/data/corridor.json >"$tmp/unprofiled.json"
+expect 2 "motion with a missing profile" -- "$pivot" motion "$tmp/unprofiled.json" tests/data/corridor_plan.json --out "$tmp/x.motion.json"
+contains "missing profile message" "$err" "robot.profile: file 'nowhere.profile.json' not found"
 # pivot render --video: the playback of a motion through ffmpeg, whole and in place; without
 # ffmpeg a clear refusal and no file.
 expect 0 "video of a motion" -- "$pivot" render tests/data/corridor.json --plan tests/data/corridor_plan.json --motion "$tmp/c1.json" --video "$tmp/c1.mp4" --size 160x96 --speed 40 --fps 10

@@ -120,10 +120,12 @@ TEST(SceneJson, AMovedSceneStillFindsItsFiles) {
   std::filesystem::create_directories(dir.path() / "project/scenes/copies");
   std::filesystem::create_directories(dir.path() / "elsewhere");
   dir.write("project/assets/robot.urdf", "<robot name=\"r\"/>\n");
+  dir.write("project/assets/robot.profile.json", "{}\n");
   dir.write("project/scenes/m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const auto file = dir.write("project/scenes/s.json", R"({"format": "pivot-scene/1",
     "bounds": [0, 0, 5, 5], "object": {"size": [0.5, 0.5, 0.7]},
-    "robot": {"model": "assets/robot.urdf"}, "start": [1, 1, 0], "goal": [4, 4, 0],
+    "robot": {"model": "assets/robot.urdf", "profile": "assets/robot.profile.json"},
+    "start": [1, 1, 0], "goal": [4, 4, 0],
     "obstacles": [{"name": "m", "mesh": {"file": "m.obj", "pose": [3, 1, 0]}}]})");
   Scene scene = loadScene(file);
   // A name that finds nothing (the file went away since the scene was read).
@@ -137,6 +139,7 @@ TEST(SceneJson, AMovedSceneStillFindsItsFiles) {
   Scene down = scene;
   moveScene(down, dir.path() / "project/scenes/copies/s.json");
   EXPECT_EQ(down.robot.model, "assets/robot.urdf");
+  EXPECT_EQ(down.robot.profile, "assets/robot.profile.json");
   EXPECT_EQ(meshFile(down, 0), "m.obj");
   EXPECT_EQ(meshFile(down, 1), "missing.obj");
 
@@ -148,6 +151,10 @@ TEST(SceneJson, AMovedSceneStillFindsItsFiles) {
   const auto model = resolveScenePath(out, out.robot.model);
   ASSERT_TRUE(model.has_value());
   EXPECT_TRUE(std::filesystem::equivalent(*model, dir.path() / "project/assets/robot.urdf"));
+  const auto profile = resolveScenePath(out, out.robot.profile);
+  ASSERT_TRUE(profile.has_value()) << out.robot.profile;
+  EXPECT_TRUE(
+      std::filesystem::equivalent(*profile, dir.path() / "project/assets/robot.profile.json"));
   const auto mesh = resolveScenePath(out, meshFile(out, 0));
   ASSERT_TRUE(mesh.has_value());
   EXPECT_TRUE(std::filesystem::equivalent(*mesh, dir.path() / "project/scenes/m.obj"));
@@ -157,6 +164,7 @@ TEST(SceneJson, AMovedSceneStillFindsItsFiles) {
   saveScene(out, out.source);
   const Scene back = loadScene(out.source);
   EXPECT_TRUE(resolveScenePath(back, back.robot.model).has_value());
+  EXPECT_EQ(back.robot.profile, out.robot.profile);
 }
 
 TEST(SceneJson, SaveKeepsNoteAndUnknownFields) {
