@@ -26,7 +26,7 @@ for pair in "scene motion/Motion.h" "geometry scene/Scene.h" "collision plan/Pla
   if compiles "$1" "$2"; then
     echo "FAIL: $1 includes $2, a later stage, and it compiled"
     failures=$((failures + 1))
-  elif ! grep -q "$2: No such file" "$tmp/err"; then
+  elif ! grep -qE "$2: No such file|'$2' file not found" "$tmp/err"; then  # GCC, clang
     echo "FAIL: $1 including $2 failed, but not for the missing header: $(head -3 "$tmp/err")"
     failures=$((failures + 1))
   fi
