@@ -445,7 +445,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   // The profile's locked joints (a head that only looks, grippers closed on the box by force)
   // stay at their standing values.
   const RobotProfile& profile = profileOf(model);
-  const Eigen::VectorXd halfSitting = profile.standing;
+  const Eigen::VectorXd& halfSitting = profile.standing;
   WholeBodyIk ik(model, halfSitting, profile.locked, settings.ik);
   // The feet, the CoM and the upright waist fix the legs; the posture is the upper body's.
   Eigen::VectorXd postureWeights = Eigen::VectorXd::Ones(model.dof());
@@ -460,8 +460,9 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
 
   Motion& motion = result.motion;
   motion.robot = scene.robot.model;
-  motion.links = {profile.sole_names[0], profile.sole_names[1], profile.hand_names[0],
-                  profile.hand_names[1]};
+  const auto name = [&](int link) { return model.links()[static_cast<std::size_t>(link)].name; };
+  motion.links = {name(profile.soles[0]), name(profile.soles[1]), name(profile.hands[0]),
+                  name(profile.hands[1])};
   motion.dt = settings.dt;
   motion.box_mass_kg = scene.object_mass;
   motion.joint_names = model.jointNames();

@@ -230,9 +230,8 @@ std::unordered_map<std::string, int> readJointOrder(const std::string& xml,
   return order;
 }
 
-}  // namespace
-
-RobotModel RobotModel::load(const std::filesystem::path& urdf) {
+/// The URDF alone, without a profile.
+RobotModel readUrdf(const std::filesystem::path& urdf) {
   const std::string source = urdf.string();
   std::error_code error;
   if (!std::filesystem::is_regular_file(urdf, error)) fail(source, "no such file");
@@ -240,7 +239,14 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf) {
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) fail(source, "cannot read the file");
-  RobotModel model = parse(text.str(), urdf.parent_path(), source);
+  return RobotModel::parse(text.str(), urdf.parent_path(), source);
+}
+
+}  // namespace
+
+RobotModel RobotModel::load(const std::filesystem::path& urdf) {
+  RobotModel model = readUrdf(urdf);
+  std::error_code error;
   if (const std::filesystem::path profile = profileFileFor(urdf);
       std::filesystem::is_regular_file(profile, error))
     model.profile_ = loadRobotProfile(profile, model);
@@ -249,7 +255,7 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf) {
 
 RobotModel RobotModel::load(const std::filesystem::path& urdf,
                             const std::filesystem::path& profile) {
-  RobotModel model = load(urdf);
+  RobotModel model = readUrdf(urdf);
   model.profile_ = loadRobotProfile(profile, model);
   return model;
 }

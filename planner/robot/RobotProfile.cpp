@@ -72,11 +72,6 @@ RobotProfile loadRobotProfile(const std::filesystem::path& file, const RobotMode
   p.wrists = linkPair(model, links.at("wrists"));
   p.knees = linkPair(model, links.at("knees"));
   p.chest = linkNamed(model, links.at("chest"));
-  for (int side = 0; side < 2; ++side) {
-    const std::size_t s = static_cast<std::size_t>(side);
-    p.sole_names[s] = model.links()[static_cast<std::size_t>(p.soles[s])].name;
-    p.hand_names[s] = model.links()[static_cast<std::size_t>(p.hands[s])].name;
-  }
 
   const JsonReader joints = root.at("joints");
   joints.expectObject();

@@ -22,8 +22,6 @@ struct RobotProfile {
   std::array<int, 2> hands{-1, -1};  ///< frames on the palms' contact points
   std::array<int, 2> shoulders{-1, -1}, elbows{-1, -1}, wrists{-1, -1}, knees{-1, -1};
   int chest = -1;
-  /// Names of the sole and hand links, as the motion files record them.
-  std::array<std::string, 2> sole_names, hand_names;
 
   /// Joints the whole-body motion keeps at their standing value.
   std::vector<int> locked;

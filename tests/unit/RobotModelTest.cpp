@@ -404,7 +404,7 @@ TEST(RobotProfile, Hrp2sProfileNamesItsLinksAndJoints) {
   EXPECT_EQ(p.hands[1], robot.linkIndex("right_hand"));
   EXPECT_EQ(p.knees[0], robot.linkIndex("LLEG_LINK3"));
   EXPECT_EQ(p.chest, robot.linkIndex("CHEST_LINK1"));
-  EXPECT_EQ(p.sole_names[1], "right_sole");
+  EXPECT_EQ(p.soles[1], robot.linkIndex("right_sole"));
   EXPECT_EQ(p.locked.size(), 4u);
   EXPECT_EQ(p.chest_pitch, robot.joints()[robot.jointIndex("CHEST_JOINT1")].qIndex);
   // The legs are derived: the twelve joints between the waist and the soles.
@@ -416,12 +416,21 @@ TEST(RobotProfile, Hrp2sProfileNamesItsLinksAndJoints) {
   EXPECT_DOUBLE_EQ(p.waist_height, 0.6487);
 }
 
+TEST(RobotProfile, AProfileNamedIsReadInsteadOfTheOneBeside) {
+  const test::TempDir dir;
+  std::filesystem::copy_file(test::sourceFile("assets/hrp2/hrp2.urdf"), dir.path() / "r.urdf");
+  dir.write("r.profile.json", "{}");  // broken: read only when no other profile is named
+  EXPECT_THROW(RobotModel::load(dir.path() / "r.urdf"), InputError);
+  const RobotModel named =
+      RobotModel::load(dir.path() / "r.urdf", test::sourceFile("assets/hrp2/hrp2.profile.json"));
+  ASSERT_NE(named.profile(), nullptr);
+  EXPECT_EQ(named.profile()->chest, named.linkIndex("CHEST_LINK1"));
+}
+
 TEST(RobotProfile, ErrorsNameTheFileAndTheField) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pivot_profile_test";
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir;
   const auto errorOf = [&](const std::string& text) -> std::string {
-    const std::filesystem::path file = dir / "hrp2.profile.json";
-    std::ofstream(file) << text;
+    const std::filesystem::path file = dir.write("hrp2.profile.json", text);
     try {
       loadRobotProfile(file, hrp2());
     } catch (const InputError& e) {
@@ -449,7 +458,6 @@ TEST(RobotProfile, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(format.find("format: unknown format"), std::string::npos) << format;
   const std::string posture = errorOf(replaced("\"RLEG_JOINT3\": 50", "\"RLEG_JOINT3\": \"bent\""));
   EXPECT_NE(posture.find("standing.posture_deg.RLEG_JOINT3"), std::string::npos) << posture;
-  std::filesystem::remove_all(dir);
 }
 
 // Central differences of forward kinematics along each velocity direction.

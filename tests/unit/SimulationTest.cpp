@@ -6,7 +6,7 @@
 
 #include <array>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include "TestFiles.h"
 #include "collision/CollisionWorld.h"
@@ -208,27 +208,25 @@ TEST(MujocoScene, DescribesRobotBoxFloorAndObstacles) {
   mesh.pose = {3.0, 1.0, 0.5};
   scene.obstacles.push_back({"column", mesh, Json::object()});
   // Two pieces in one file: a cube, and an L-shaped block that is not convex.
-  const std::filesystem::path pieces =
-      std::filesystem::temp_directory_path() / "pivot_mujoco_pieces.obj";
-  {
-    std::ofstream obj(pieces);
-    const auto prism = [&](const std::vector<std::array<double, 2>>& outline, int first) {
-      // A prism 1 m high over a counter-clockwise outline: bottom, top, sides as quads.
-      for (const auto& p : outline) obj << "v " << p[0] << " " << p[1] << " 0\n";
-      for (const auto& p : outline) obj << "v " << p[0] << " " << p[1] << " 1\n";
-      const int n = static_cast<int>(outline.size());
-      for (int k = 1; k + 1 < n; ++k)
-        obj << "f " << first << " " << first + k + 1 << " " << first + k << "\n";
-      for (int k = 1; k + 1 < n; ++k)
-        obj << "f " << first + n << " " << first + n + k << " " << first + n + k + 1 << "\n";
-      for (int k = 0; k < n; ++k) {
-        const int a = first + k, b = first + (k + 1) % n;
-        obj << "f " << a << " " << b << " " << b + n << " " << a + n << "\n";
-      }
-    };
-    prism({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 1);
-    prism({{3, 0}, {5, 0}, {5, 1}, {4, 1}, {4, 2}, {3, 2}}, 9);
-  }
+  const test::TempDir dir;
+  std::ostringstream obj;
+  const auto prism = [&](const std::vector<std::array<double, 2>>& outline, int first) {
+    // A prism 1 m high over a counter-clockwise outline: bottom, top, sides as quads.
+    for (const auto& p : outline) obj << "v " << p[0] << " " << p[1] << " 0\n";
+    for (const auto& p : outline) obj << "v " << p[0] << " " << p[1] << " 1\n";
+    const int n = static_cast<int>(outline.size());
+    for (int k = 1; k + 1 < n; ++k)
+      obj << "f " << first << " " << first + k + 1 << " " << first + k << "\n";
+    for (int k = 1; k + 1 < n; ++k)
+      obj << "f " << first + n << " " << first + n + k << " " << first + n + k + 1 << "\n";
+    for (int k = 0; k < n; ++k) {
+      const int a = first + k, b = first + (k + 1) % n;
+      obj << "f " << a << " " << b << " " << b + n << " " << a + n << "\n";
+    }
+  };
+  prism({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 1);
+  prism({{3, 0}, {5, 0}, {5, 1}, {4, 1}, {4, 2}, {3, 2}}, 9);
+  const std::filesystem::path pieces = dir.write("pieces.obj", obj.str());
   MeshObstacle twoPieces;
   twoPieces.file = "pieces.obj";
   twoPieces.resolved = pieces;
@@ -256,7 +254,6 @@ TEST(MujocoScene, DescribesRobotBoxFloorAndObstacles) {
   EXPECT_EQ(count("name=\"obstacle:pieces:1\""), 0u);
   ASSERT_EQ(m.left_out.size(), 1u);
   EXPECT_EQ(m.left_out[0].rfind("pieces piece 2: not convex", 0), 0u) << m.left_out[0];
-  std::filesystem::remove(pieces);
 }
 
 }  // namespace
