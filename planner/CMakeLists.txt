@@ -41,7 +41,8 @@ endfunction()
 # In the pipeline's order.
 pivot_stage(geometry SOURCES geometry/PlanarPath.cpp)
 pivot_stage(scene USES geometry SOURCES
-  scene/AtomicFile.cpp scene/JsonReader.cpp scene/Scene.cpp scene/SceneJson.cpp)
+  scene/AtomicFile.cpp scene/JsonReader.cpp scene/Scene.cpp scene/SceneJson.cpp
+  scene/RobotVolumes.cpp)
 pivot_stage(steering USES geometry SOURCES
   steering/ReedsShepp.cpp steering/Dubins.cpp steering/WalkingSteering.cpp)
 pivot_stage(collision USES scene LIBRARIES fcl assimp::assimp SOURCES

@@ -29,16 +29,6 @@ Assembly reanchored(const Assembly& a, const Pose2& newOrigin) {
 
 namespace {
 
-// HRP-2's hand and wrist beside a face it holds: 0.12 m along the face from its edge, 0.10 m
-// out from it (the palm's pad, the wrist and the gripper).
-constexpr double kHandDepth = 0.12;
-constexpr double kHandWidth = 0.10;
-// HRP-2's knees while it walks: up to 0.08 m ahead of its footprint, over 0.32 m across, below
-// 0.6 m.
-constexpr double kKneeDepth = 0.08;
-constexpr double kKneeWidth = 0.32;
-constexpr double kKneeHeight = 0.6;
-
 PrismPart boxPart(const Scene& scene) {
   return {{0.0, 0.0, 0.0}, scene.object_sx, scene.object_sy, scene.object_sz};
 }
@@ -56,12 +46,13 @@ std::array<PrismPart, 2> handParts(const Scene& scene, int grasp) {
   const double c = std::abs(std::cos(robot.yaw));
   const double s = std::abs(std::sin(robot.yaw));
   const double faceWidth = c * scene.object_sy + s * scene.object_sx;
-  const double near = edgeInRobotFrame(scene.robot).x;
+  const RobotSpec& spec = scene.robot;
+  const double near = edgeInRobotFrame(spec).x;
   std::array<PrismPart, 2> hands;
   for (int side = 0; side < 2; ++side) {
-    const double y = (side == 0 ? 1.0 : -1.0) * (faceWidth / 2.0 + kHandWidth / 2.0);
-    hands[static_cast<std::size_t>(side)] = {compose(robot, {near + kHandDepth / 2.0, y, 0.0}),
-                                             kHandDepth, kHandWidth, scene.robot.height};
+    const double y = (side == 0 ? 1.0 : -1.0) * (faceWidth / 2.0 + spec.hand_width / 2.0);
+    hands[static_cast<std::size_t>(side)] = {compose(robot, {near + spec.hand_depth / 2.0, y, 0.0}),
+                                             spec.hand_depth, spec.hand_width, spec.height};
   }
   return hands;
 }
@@ -89,11 +80,13 @@ Assembly holdingRobotAssembly(const Scene& scene, int grasp) {
 }
 
 Assembly walkingAssembly(const Scene& scene) {
-  const Rect r = walkingFootprint(scene.robot);
+  const RobotSpec& spec = scene.robot;
+  const Rect r = walkingFootprint(spec);
   // The knees, bent forward of the footprint while walking.
-  const PrismPart knees{compose(r.center, {r.sx / 2.0 + kKneeDepth / 2.0, 0.0, 0.0}), kKneeDepth,
-                        kKneeWidth, kKneeHeight};
-  return makeAssembly({{r.center, r.sx, r.sy, scene.robot.height}, knees});
+  if (spec.knee_depth <= 0.0) return makeAssembly({{r.center, r.sx, r.sy, spec.height}});
+  const PrismPart knees{compose(r.center, {r.sx / 2.0 + spec.knee_depth / 2.0, 0.0, 0.0}),
+                        spec.knee_depth, spec.knee_width, spec.knee_height};
+  return makeAssembly({{r.center, r.sx, r.sy, spec.height}, knees});
 }
 
 PrismPart objectPrismAt(const Scene& scene, const Pose2& object) {

@@ -123,15 +123,16 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
     return report;
   }
 
+  const RobotProfile& robot = profileOf(model);
   const Assembly boxAssembly = objectAssembly(scene);
-  const Assembly footAssembly =
-      makeAssembly({PrismPart{{0.0, 0.0, 0.0}, s.sole_length, s.sole_width, s.foot_height}});
+  const Assembly footAssembly = makeAssembly(
+      {PrismPart{{0.0, 0.0, 0.0}, robot.sole_length, robot.sole_width, s.foot_height}});
   const Eigen::Vector3d half(scene.object_sx / 2.0, scene.object_sy / 2.0, scene.object_sz / 2.0);
   const Eigen::VectorXd& lower = model.lowerLimits();
   const Eigen::VectorXd& upper = model.upperLimits();
   FootstepSettings feetShape;
-  feetShape.sole_length = s.sole_length;
-  feetShape.sole_width = s.sole_width;
+  feetShape.sole_length = robot.sole_length;
+  feetShape.sole_width = robot.sole_width;
 
   std::vector<Eigen::Isometry3d> poses;
   // Where the hands hold the box, per grasped frame, for its forces in the ZMP.
@@ -259,7 +260,7 @@ MotionCheckReport checkMotion(const Scene& scene, const CollisionWorld& world,
       const Pose2& p = stances[i].foot(foot == 0 ? Foot::Left : Foot::Right);
       std::optional<Pose2>& last = lastFoot[static_cast<std::size_t>(foot)];
       if (last && planarDistance(*last, p) <= kRecheckDistance &&
-          angleDistance(*last, p) * s.sole_length <= kRecheckDistance)
+          angleDistance(*last, p) * robot.sole_length <= kRecheckDistance)
         continue;
       last = p;
       ++report.foot_checks;

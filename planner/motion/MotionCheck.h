@@ -26,9 +26,7 @@ struct MotionCheckSettings {
   double foot_slip_rad = 1e-3;
   /// The stored CoM agrees with the one computed from the frame's configuration, m.
   double com_tolerance_m = 1e-5;
-  /// Sole rectangle for the ZMP polygon and the floor checks (the URDF's soles), m.
-  double sole_length = 0.24;
-  double sole_width = 0.138;
+  /// The ZMP polygon and the floor checks use the sole rectangle of the robot's profile.
   /// Height of the prism that stands for a foot in the collision checks, m.
   double foot_height = 0.12;
   /// Whether a link's collision shape touching an obstacle, the box (beyond the hands) or

@@ -297,8 +297,8 @@ Eigen::Vector2d zmpAt(const Interval& in, double t, const FootstepSettings& fs) 
 
 // The CoM's height: the walking one with the hands free, the holding one with the hands at the
 // box, changing while the hands reach and leave (the robot stands then).
-double comHeight(const Interval& in, double tau, const MotionSettings& s) {
-  const double walking = s.walking_com_height, holding = s.zmp.com_height;
+double comHeight(const Interval& in, double tau, const RobotProfile& robot) {
+  const double walking = robot.walking_com_height, holding = robot.holding_com_height;
   const double u = smoothStep(std::clamp(tau / (in.t1 - in.t0), 0.0, 1.0));
   switch (in.hands) {
     case Hands::Free:
@@ -340,7 +340,8 @@ std::optional<HandPress> handPress(const Interval& in, const Eigen::Isometry3d& 
 
 }  // namespace
 
-HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings) {
+HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings,
+                          const RobotProfile& robot) {
   // In the edge frame the box spans x in [x0, x0 + depth] and y in [-width/2, width/2]; its side
   // faces are y = +-width/2.
   const double x0 = sequence.vertices[0].x();
@@ -353,7 +354,7 @@ HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings
   for (int h = 0; h < 2; ++h) {
     const double side = ys[h] > 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d point(x0 + settings.contact_inset, side * halfWidth,
-                                settings.contact_height);
+                                robot.contact_height);
     c.points[static_cast<std::size_t>(h)] = inEdge * point;
     c.normals[static_cast<std::size_t>(h)] = inEdge.linear() * Eigen::Vector3d(0.0, -side, 0.0);
   }
@@ -362,11 +363,21 @@ HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings
   return c;
 }
 
+MotionSettings withRobotFigures(MotionSettings settings, const RobotProfile& robot) {
+  settings.footsteps.sole_length = robot.sole_length;
+  settings.footsteps.sole_width = robot.sole_width;
+  settings.footsteps.step_width = robot.step_width;
+  settings.zmp.com_height = robot.holding_com_height;
+  return settings;
+}
+
 MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotModel& model,
-                            const CollisionWorld& world, const MotionSettings& settings,
+                            const CollisionWorld& world, const MotionSettings& given,
                             const MotionProgress& progress) {
   const auto clockStart = std::chrono::steady_clock::now();
   MotionResult result;
+  const RobotProfile& profile = profileOf(model);
+  const MotionSettings settings = withRobotFigures(given, profile);
   const FootstepSettings& fs = settings.footsteps;
   auto failed = [&](int segment, std::string why) {
     result.ok = false;
@@ -383,7 +394,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   std::vector<Interval>& intervals = timeline.intervals;
   std::vector<HandContacts> contacts;
   for (const PivotingSequence& seq : timeline.sequences)
-    contacts.push_back(handContacts(seq, settings));
+    contacts.push_back(handContacts(seq, settings, profile));
 
   // 2. The reference ZMP every control period, and the CoM that follows it.
   intervals.front().zmp0 = (xy(timeline.start.left) + xy(timeline.start.right)) / 2.0;
@@ -430,7 +441,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
     }
   }
   ZmpPreviewSettings walkingZmp = settings.zmp;
-  walkingZmp.com_height = settings.walking_com_height;
+  walkingZmp.com_height = profile.walking_com_height;
   const ZmpPreviewController holdingPreview(settings.zmp), walkingPreview(walkingZmp);
   const ZmpTrack track =
       stopped ? ZmpTrack{}
@@ -444,7 +455,6 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
   // 3. Every frame by the prioritized IK, warm-started from the frame before.
   // The profile's locked joints (a head that only looks, grippers closed on the box by force)
   // stay at their standing values.
-  const RobotProfile& profile = profileOf(model);
   const Eigen::VectorXd& halfSitting = profile.standing;
   WholeBodyIk ik(model, halfSitting, profile.locked, settings.ik);
   // The feet, the CoM and the upright waist fix the legs; the posture is the upper body's.
@@ -525,7 +535,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
     const Eigen::Vector2d c = track.com[k].head<2>() + track.velocity[k] * d +
                               track.acceleration[k] * (d * d / 2.0) +
                               track.jerk[k] * (d * d * d / 6.0);
-    targets.com = Eigen::Vector3d(c.x(), c.y(), comHeight(in, tau, settings));
+    targets.com = Eigen::Vector3d(c.x(), c.y(), comHeight(in, tau, profile));
 
     // Box and hands.
     const Eigen::Isometry3d object = boxPoseIn(in, tau, timeline.sequences);
@@ -548,9 +558,9 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       }
       // The elbow out from the chest's mid-plane (left: +y, right: -y).
       if (chest >= 0 && elbows[static_cast<std::size_t>(h)] >= 0)
-        targets.clearances.push_back(LinkClearance{
-            elbows[static_cast<std::size_t>(h)], chest, Eigen::Vector3d::Zero(),
-            Eigen::Vector3d(0.0, h == 0 ? 1.0 : -1.0, 0.0), settings.elbow_clearance});
+        targets.clearances.push_back(
+            LinkClearance{elbows[static_cast<std::size_t>(h)], chest, Eigen::Vector3d::Zero(),
+                          Eigen::Vector3d(0.0, h == 0 ? 1.0 : -1.0, 0.0), profile.elbow_clearance});
       const HandContacts& hc = contacts[static_cast<std::size_t>(in.contacts)];
       const Eigen::Vector3d point = object * hc.points[static_cast<std::size_t>(h)];
       const Eigen::Vector3d inward = object.linear() * hc.normals[static_cast<std::size_t>(h)];
@@ -559,10 +569,10 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
       if (knees[static_cast<std::size_t>(h)] >= 0)
         targets.clearances.push_back(
             LinkClearance{knees[static_cast<std::size_t>(h)], -1, object * hc.face,
-                          object.linear() * hc.face_normal, settings.knee_clearance});
+                          object.linear() * hc.face_normal, profile.knee_clearance});
       if (wrists[static_cast<std::size_t>(h)] >= 0)
         targets.clearances.push_back(LinkClearance{wrists[static_cast<std::size_t>(h)], -1, point,
-                                                   -inward, settings.wrist_clearance});
+                                                   -inward, profile.wrist_clearance});
       const Eigen::Vector3d rest = base * restInWaist[static_cast<std::size_t>(h)];
       const double u = std::clamp(tau / (in.t1 - in.t0), 0.0, 1.0);
       if (in.hands == Hands::Hold) {

@@ -26,15 +26,11 @@ struct MotionSettings {
   /// Frame period of the motion, s.
   double dt = 0.01;
   PivotingSettings pivoting;
+  /// The gait; the sole rectangle and the step width in it are the robot profile's.
   FootstepSettings footsteps;
-  /// The cart-table model while the hands are at the box: a CoM height of 0.74 m lets HRP-2
-  /// bend its chest to reach the box with its knees still bent (at 0.77 m a hand falls short).
-  ZmpPreviewSettings zmp{.period = 0.005, .com_height = 0.74};
-  /// The CoM height while the hands are free, m (the same period, weights and preview), near
-  /// the 0.81 m of HRP-2's walking: at 0.81 m the legs of this model straighten on some stances
-  /// as the robot rises from the box. The height changes while the robot stands and its hands
-  /// reach the box or leave it.
-  double walking_com_height = 0.80;
+  /// The cart-table model (its period, weights and preview); the CoM heights, while the hands
+  /// are at the box and while they are free, are the robot profile's.
+  ZmpPreviewSettings zmp{.period = 0.005};
   WholeBodyIkSettings ik;
   MotionCheckSettings checks;
   /// Time of a pivot of pivoting.max_angle, s; smaller pivots take proportionally less.
@@ -51,10 +47,9 @@ struct MotionSettings {
   /// During a transfer the robot steps once its stance is this far from where it should be.
   double step_trigger_m = 0.08;
   double step_trigger_rad = 0.1;
-  /// The hands' contact points on the box's side faces: this far from the grasped face along
-  /// the side face, and this high above the floor (box frame, untilted), m.
+  /// The hands' contact points on the box's side faces are this far from the grasped face
+  /// along the side face, m, at the profile's contact height.
   double contact_inset = 0.05;
-  double contact_height = 0.60;
   /// The hands approach and leave the faces along their normals from this far, m: a little, so
   /// that beside a wall the elbows stay inside the robot's holding volume.
   double hand_clearance = 0.03;
@@ -63,17 +58,6 @@ struct MotionSettings {
   /// swinging the heavy trunk with every sway of the pelvis.
   double chest_yaw_cost = 1000.0;
   double chest_pitch_cost = 10.0;
-  /// While the hands are at the box, each elbow's axis stays this far out from the chest's
-  /// mid-plane, m: HRP-2's chest is 0.32 m wide and its elbow 0.048 m in radius, and the box
-  /// moves sideways against the chest as the pelvis sways with every step.
-  double elbow_clearance = 0.25;
-  /// While the hands are at the box, each wrist's axis stays this far outside the box's side
-  /// face, m: the forearm is 0.04 m in radius, and the palm's tilt within the IK's palm cone
-  /// would bring it over the box's top edge.
-  double wrist_clearance = 0.055;
-  /// While the hands are at the box, each knee's axis stays this far out from the grasped face,
-  /// m: the knee is 0.05 m in radius, and a pivot swings the face's far end towards it.
-  double knee_clearance = 0.07;
   /// Standing time before the first and after the last action, s: longer than the ZMP
   /// preview (1.6 s), so the CoM starts at rest and not with a jerk towards the first step.
   double rest_time_s = 2.0;
@@ -103,8 +87,13 @@ struct HandContacts {
   Eigen::Vector3d face_normal = Eigen::Vector3d::Zero();
 };
 /// Where the hands hold the box of `sequence`: contact_inset from the grasped face along its
-/// two neighbouring faces, contact_height above the floor.
-HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings);
+/// two neighbouring faces, the robot's contact height above the floor.
+HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings,
+                          const RobotProfile& robot);
+
+/// `settings` with the robot's figures the generator uses through them: the sole rectangle and
+/// step width of its gait, the holding CoM height of its cart-table model.
+MotionSettings withRobotFigures(MotionSettings settings, const RobotProfile& robot);
 
 /// Turns a solved plan into HRP-2's whole-body motion: each transfer's pivots with steps after
 /// the box as it advances, the box set down and released at each regrasp, the transit walked,

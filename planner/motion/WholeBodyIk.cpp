@@ -34,15 +34,12 @@ Eigen::Vector3d alignmentError(const Eigen::Vector3d& from, const Eigen::Vector3
 
 }  // namespace
 
-Eigen::Vector3d WholeBodyIk::palmNormalInHand(int hand) {
-  return Eigen::Vector3d(0.0, hand == 0 ? -1.0 : 1.0, 0.0);
-}
-
 WholeBodyIk::WholeBodyIk(const RobotModel& model, const Eigen::VectorXd& halfSitting,
                          std::vector<int> locked, const WholeBodyIkSettings& settings)
     : model_(model), halfSitting_(halfSitting), settings_(settings) {
   const RobotProfile& profile = profileOf(model);
   frames_ = {profile.soles[0], profile.soles[1], profile.hands[0], profile.hands[1]};
+  palmNormals_ = {profile.palmNormal(0), profile.palmNormal(1)};
   if (halfSitting_.size() != model.dof())
     throw InputError("whole-body IK: the reference posture has " +
                      std::to_string(halfSitting_.size()) + " values for " +

@@ -126,8 +126,10 @@ class WholeBodyIk {
   const std::vector<Eigen::Isometry3d>& linkPoses() const { return poses_; }
   /// Indices of the frames used: [left sole, right sole, left hand, right hand].
   const std::array<int, 4>& frameLinks() const { return frames_; }
-  /// The palm's normal in the hand frame: -y for the left hand, +y for the right.
-  static Eigen::Vector3d palmNormalInHand(int hand);
+  /// The palm's normal in hand `hand`'s frame (0 left, 1 right), from the robot's profile.
+  const Eigen::Vector3d& palmNormalInHand(int hand) const {
+    return palmNormals_[static_cast<std::size_t>(hand)];
+  }
 
  private:
   // Adds one priority level: rows `jacobian` with desired change `error`.
@@ -143,6 +145,7 @@ class WholeBodyIk {
   Eigen::VectorXd halfSitting_;
   WholeBodyIkSettings settings_;
   std::array<int, 4> frames_{};
+  std::array<Eigen::Vector3d, 2> palmNormals_;
   std::vector<bool> lockedMask_;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd postureWeights_;

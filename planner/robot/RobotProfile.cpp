@@ -1,8 +1,11 @@
 #include "robot/RobotProfile.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
+#include <optional>
 
+#include "robot/Kinematics.h"
 #include "robot/RobotModel.h"
 #include "scene/JsonReader.h"
 
@@ -45,13 +48,33 @@ void addChain(const RobotModel& model, int link, std::vector<int>& joints) {
   }
 }
 
-}  // namespace
-
-std::filesystem::path profileFileFor(const std::filesystem::path& urdf) {
-  std::filesystem::path file = urdf;
-  file.replace_extension(".profile.json");
-  return file;
+/// The sole rectangle under `sole`: the collision box of the sole frame's link, or of its
+/// parent, whose bottom face lies on the sole frame's plane, aligned with it and centred on it.
+std::optional<std::array<double, 2>> soleFromCollisions(const RobotModel& model, int sole) {
+  constexpr double kTolerance = 1e-3;
+  const RobotLink& soleLink = model.links()[static_cast<std::size_t>(sole)];
+  std::vector<std::pair<int, Eigen::Isometry3d>> candidates{{sole, Eigen::Isometry3d::Identity()}};
+  if (soleLink.parentJoint >= 0) {
+    const RobotJoint& joint = model.joints()[static_cast<std::size_t>(soleLink.parentJoint)];
+    if (joint.type == RobotJoint::Type::Fixed)
+      candidates.emplace_back(joint.parentLink, joint.origin);
+  }
+  for (const auto& [link, soleInLink] : candidates) {
+    for (const RobotVisual& c : model.links()[static_cast<std::size_t>(link)].collisions) {
+      if (c.shape != RobotVisual::Shape::Box) continue;
+      const Eigen::Isometry3d box = soleInLink.inverse() * c.origin;  // in the sole frame
+      const Eigen::Matrix3d& r = box.linear();
+      const bool aligned = r.isApprox(Eigen::Matrix3d::Identity(), kTolerance);
+      const Eigen::Vector3d& t = box.translation();
+      if (aligned && std::abs(t.z() - c.size.z() / 2.0) < kTolerance &&
+          std::abs(t.x()) < kTolerance && std::abs(t.y()) < kTolerance)
+        return std::array<double, 2>{c.size.x(), c.size.y()};
+    }
+  }
+  return std::nullopt;
 }
+
+}  // namespace
 
 RobotProfile loadRobotProfile(const std::filesystem::path& file, const RobotModel& model) {
   const Json doc = parseJsonFile(file);
@@ -98,6 +121,56 @@ RobotProfile loadRobotProfile(const std::filesystem::path& file, const RobotMode
     if (j.qIndex < 0) angle.fail("joint '" + name + "' does not move");
     p.standing[j.qIndex] = angle.inRange(-360.0, 360.0) * std::numbers::pi / 180.0;
   }
+
+  const JsonReader planning = root.at("planning");
+  planning.expectObject();
+  readRobotVolumes(planning, p.volumes, true);
+
+  const JsonReader body = root.at("body");
+  body.expectObject();
+  if (const auto sole = body.find("sole")) {
+    sole->expectArray(2);
+    p.sole_length = sole->at(std::size_t{0}).positive();
+    p.sole_width = sole->at(std::size_t{1}).positive();
+  } else {
+    for (int side = 0; side < 2; ++side) {
+      const auto found = soleFromCollisions(model, p.soles[static_cast<std::size_t>(side)]);
+      const std::string name =
+          model.links()[static_cast<std::size_t>(p.soles[static_cast<std::size_t>(side)])].name;
+      if (!found)
+        body.fail("no \"sole\" [length, width], and no collision box of '" + name +
+                  "' or its link lies flat under it, centred, to take it from");
+      if (side == 1 && ((*found)[0] != p.sole_length || (*found)[1] != p.sole_width))
+        body.fail("no \"sole\" [length, width], and the two soles' collision boxes differ");
+      p.sole_length = (*found)[0];
+      p.sole_width = (*found)[1];
+    }
+  }
+  const JsonReader com = body.at("com_height");
+  com.expectObject();
+  p.holding_com_height = com.at("holding").positive();
+  p.walking_com_height = com.at("walking").positive();
+  p.contact_height = body.at("contact_height").positive();
+  const JsonReader palm = body.at("palm_normal");
+  palm.expectArray(3);
+  for (int i = 0; i < 3; ++i) p.palm_normal[i] = palm.at(static_cast<std::size_t>(i)).number();
+  if (p.palm_normal.norm() < 1e-9) palm.fail("must not be the zero vector");
+  p.palm_normal.normalize();
+  const JsonReader clearances = body.at("clearances");
+  clearances.expectObject();
+  p.elbow_clearance = clearances.at("elbow").nonNegative();
+  p.wrist_clearance = clearances.at("wrist").nonNegative();
+  p.knee_clearance = clearances.at("knee").nonNegative();
+
+  // The step width is where the legs put the soles when the robot stands.
+  const std::vector<Eigen::Isometry3d> poses =
+      forwardKinematics(model, Eigen::Isometry3d::Identity(), p.standing);
+  const Eigen::Vector3d left = poses[static_cast<std::size_t>(p.soles[0])].translation();
+  const Eigen::Vector3d right = poses[static_cast<std::size_t>(p.soles[1])].translation();
+  p.step_width = left.y() - right.y();
+  if (!(p.step_width > 0.0))
+    standing.fail("the left sole stands " + std::to_string(p.step_width) +
+                  " m to the left of the right one: expected it on the left");
   return p;
 }
 

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "scene/RobotVolumes.h"
+
 namespace pivot {
 
 class RobotModel;
@@ -33,10 +35,32 @@ struct RobotProfile {
   /// The standing posture: the root link this high above the soles' plane, the joints at q.
   double waist_height = 0.0;
   Eigen::VectorXd standing;
-};
 
-/// The profile file of a URDF: beside it, its name with `.profile.json` for `.urdf`.
-std::filesystem::path profileFileFor(const std::filesystem::path& urdf);
+  /// The planning volumes ("planning"): what a scene's robot takes where the scene writes none.
+  RobotSpec volumes;
+
+  /// The sole rectangle, m: written, or taken from the collision box under each sole frame.
+  double sole_length = 0.0, sole_width = 0.0;
+  /// The lateral distance between the sole frames in the standing posture, m (derived).
+  double step_width = 0.0;
+  /// The cart-table CoM height while the hands are at the box and while they are free, m.
+  double holding_com_height = 0.0, walking_com_height = 0.0;
+  /// The hands hold the box this high above the floor, m.
+  double contact_height = 0.0;
+  /// The left palm's normal in the left hand frame, pointing out of the palm (the right's is
+  /// its mirror image across the robot's sagittal plane, y negated).
+  Eigen::Vector3d palm_normal = Eigen::Vector3d::Zero();
+  /// While the hands are at the box: each elbow's axis this far out from the chest's mid-plane,
+  /// each wrist's this far outside the box's side face, each knee's this far out from the
+  /// grasped face, m.
+  double elbow_clearance = 0.0, wrist_clearance = 0.0, knee_clearance = 0.0;
+
+  /// The palm normal of hand `hand` (0 left, 1 right) in its hand frame.
+  Eigen::Vector3d palmNormal(int hand) const {
+    return hand == 0 ? palm_normal
+                     : Eigen::Vector3d(palm_normal.x(), -palm_normal.y(), palm_normal.z());
+  }
+};
 
 /// Reads a profile for `model`. Throws InputError "file: field: what" for a malformed file or a
 /// name the model does not have.

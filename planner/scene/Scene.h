@@ -49,10 +49,17 @@ struct RobotSpec {
   std::string model = "assets/hrp2/hrp2.urdf";
   /// The robot's profile (pivot-robot-profile/1); empty: the one beside the URDF.
   std::string profile;
+  // The planning volumes: the scene's, else its profile's "planning" section, else these
+  // (HRP-2's figures).
   double depth = 0.36;  ///< footprint along the facing direction x
   double width = 0.62;  ///< footprint across
   double height = 1.54;
   double grasp_gap = 0.15;  ///< gap between the footprint's front edge and the grasped face
+  /// Each hand and wrist beside a face next to the grasped one: this far along that face from
+  /// the grasped face, and this far out from it, m.
+  double hand_depth = 0.12, hand_width = 0.10;
+  /// The knees while walking: this far ahead of the footprint, this wide and this high, m.
+  double knee_depth = 0.08, knee_width = 0.32, knee_height = 0.6;
 };
 
 /// Planner settings stored with the scene. Defaults are documented in docs/formats.md.
@@ -81,6 +88,10 @@ struct Scene {
   Pose2 goal;
   std::vector<Obstacle> obstacles;
   PlannerSettings planner;
+
+  /// What the robot section falls back to: RobotSpec's defaults with the planning volumes of
+  /// the robot's profile, when it has one. A field equal to it is saved only when given.
+  RobotSpec robot_defaults;
 
   std::filesystem::path source;  ///< the file it was read from, if any
   Json extra = Json::object();   ///< unknown fields of every section, kept on save

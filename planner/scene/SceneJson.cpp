@@ -5,6 +5,7 @@
 
 #include "scene/AtomicFile.h"
 #include "scene/InputLimits.h"
+#include "scene/RobotVolumes.h"
 
 namespace pivot {
 
@@ -197,17 +198,16 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
     given("robot");
     if (auto m = r->find("model")) scene.robot.model = m->string(), given("robot.model");
     if (auto p = r->find("profile")) scene.robot.profile = p->string(), given("robot.profile");
-    if (auto f = r->find("footprint")) {
-      f->expectArray(2);
-      scene.robot.depth = size(f->at(0), kBodySize);
-      scene.robot.width = size(f->at(1), kBodySize);
-      given("robot.footprint");
-    }
-    if (auto h = r->find("height")) scene.robot.height = size(*h, kBodySize), given("robot.height");
-    if (auto g = r->find("grasp_gap"))
-      scene.robot.grasp_gap = g->inRange(0.0, kBodySize), given("robot.grasp_gap");
   }
-
+  // The volumes the scene does not write are its robot's profile's.
+  if (const auto profile = sceneProfileFile(scene)) {
+    const RobotSpec volumes = readProfileVolumes(*profile);
+    copyRobotVolumes(volumes, scene.robot_defaults);
+    copyRobotVolumes(volumes, scene.robot);
+  }
+  if (auto r = root.find("robot"))
+    readRobotVolumes(*r, scene.robot, false,
+                     [&](const std::string& key) { given("robot." + key); });
   if (auto g = root.find("grasps")) {
     given("grasps");
     if (g->value().is_string()) {
@@ -257,7 +257,7 @@ Scene parseScene(const Json& doc, const std::filesystem::path& file) {
     if (!e.empty()) scene.extra[key] = e;
   };
   keepSection("object", {"size", "mass", "friction"});
-  keepSection("robot", {"model", "profile", "footprint", "height", "grasp_gap"});
+  keepSection("robot", {"model", "profile", "footprint", "height", "grasp_gap", "hands", "knees"});
   keepSection("planner",
               {"turning_radius", "seed", "time_limit_s", "walk_turning_radius", "walk_linear_max"});
   return scene;
@@ -284,14 +284,13 @@ Json sceneToJson(const Scene& scene) {
     out["object"]["friction"] = scene.object_friction;
 
   const RobotSpec& r = scene.robot;
-  const RobotSpec& r0 = defaults.robot;
+  const RobotSpec r0;
   Json robot = Json::object();
   if (keep("robot.model", r.model != r0.model)) robot["model"] = r.model;
   if (keep("robot.profile", r.profile != r0.profile)) robot["profile"] = r.profile;
-  if (keep("robot.footprint", r.depth != r0.depth || r.width != r0.width))
-    robot["footprint"] = Json::array({r.depth, r.width});
-  if (keep("robot.height", r.height != r0.height)) robot["height"] = r.height;
-  if (keep("robot.grasp_gap", r.grasp_gap != r0.grasp_gap)) robot["grasp_gap"] = r.grasp_gap;
+  writeRobotVolumes(
+      r, scene.robot_defaults,
+      [&](const std::string& key) { return scene.given.contains("robot." + key); }, robot);
   if (keep("robot", !robot.empty())) out["robot"] = robot;
 
   if (scene.grasps_are_faces) {

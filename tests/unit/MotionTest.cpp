@@ -639,12 +639,14 @@ TEST(Motion, ContactPointsAreOnTheSideFacesNextToTheGraspedOne) {
   const PivotingSequence seq = planPivoting(scene, seg, [](const Pose2&) { return true; });
   ASSERT_TRUE(seq.ok) << seq.message;
   const MotionSettings settings;
-  const HandContacts c = handContacts(seq, settings);
+  RobotProfile robot;
+  robot.contact_height = 0.6;
+  const HandContacts c = handContacts(seq, settings, robot);
   EXPECT_NEAR(c.points[0].y(), 0.25, 1e-12);   // left hand on the +y face
   EXPECT_NEAR(c.points[1].y(), -0.25, 1e-12);  // right hand on the -y face
   for (int h = 0; h < 2; ++h) {
     EXPECT_NEAR(c.points[h].x(), -0.25 + settings.contact_inset, 1e-12);
-    EXPECT_NEAR(c.points[h].z(), settings.contact_height - 0.35, 1e-12);
+    EXPECT_NEAR(c.points[h].z(), robot.contact_height - 0.35, 1e-12);
     EXPECT_NEAR(c.normals[h].y(), h == 0 ? -1.0 : 1.0, 1e-12);
   }
 }

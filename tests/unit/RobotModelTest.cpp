@@ -15,6 +15,7 @@
 
 #include "TestFiles.h"
 #include "geometry/Random.h"
+#include "motion/FootstepPlanner.h"
 #include "robot/Kinematics.h"
 #include "robot/RobotModel.h"
 #include "robot/Standing.h"
@@ -416,6 +417,132 @@ TEST(RobotProfile, Hrp2sProfileNamesItsLinksAndJoints) {
   EXPECT_DOUBLE_EQ(p.waist_height, 0.6487);
 }
 
+// An axis-aligned box, m.
+struct Extent {
+  Eigen::Vector3d min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d max = -Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  bool empty() const { return !(min.x() <= max.x()); }
+
+  // Grows to hold a collision shape placed at `pose` (a cylinder's or a box's bounding box).
+  void add(const RobotVisual& shape, const Eigen::Isometry3d& pose) {
+    const Eigen::Matrix3d r = pose.linear().cwiseAbs();
+    Eigen::Vector3d half;
+    switch (shape.shape) {
+      case RobotVisual::Shape::Box:
+        half = r * (shape.size / 2.0);
+        break;
+      case RobotVisual::Shape::Cylinder:
+        half = r * Eigen::Vector3d(shape.size.x(), shape.size.x(), shape.size.y() / 2.0);
+        break;
+      case RobotVisual::Shape::Sphere:
+        half = Eigen::Vector3d::Constant(shape.size.x());
+        break;
+      default:
+        return;
+    }
+    min = min.cwiseMin(pose.translation() - half);
+    max = max.cwiseMax(pose.translation() + half);
+  }
+};
+
+// The collision shapes of the robot standing, in its floor frame: the knee links', the arms'
+// (the links below the shoulders'), and the others'.
+struct Extents {
+  Extent trunk, arms, knees;
+};
+
+Extents standingExtents(const RobotModel& robot) {
+  const RobotProfile& p = *robot.profile();
+  const std::vector<Eigen::Isometry3d> poses = standingLinkPoses(robot);
+  const auto belowShoulder = [&](int link) {
+    for (; link > 0; link = robot.joints()[robot.links()[link].parentJoint].parentLink)
+      if (link == p.shoulders[0] || link == p.shoulders[1]) return true;
+    return false;
+  };
+  Extents e;
+  for (std::size_t i = 0; i < robot.links().size(); ++i) {
+    const int link = static_cast<int>(i);
+    Extent& part = link == p.knees[0] || link == p.knees[1] ? e.knees
+                   : link != p.shoulders[0] && link != p.shoulders[1] && belowShoulder(link)
+                       ? e.arms
+                       : e.trunk;
+    for (const RobotVisual& shape : robot.links()[i].collisions)
+      part.add(shape, poses[i] * shape.origin);
+  }
+  return e;
+}
+
+// A robot's profile agrees with its model: the standing posture puts the soles on the floor
+// with the root at waist_height, the palms face each other, and the planning volumes hold the
+// collision shapes of the standing robot (the footprint the trunk, head, legs and shoulders,
+// the knee volume ahead of it the knees), the arms hanging from the shoulders up to
+// `armsOutside` beyond the footprint's sides.
+void expectProfileFitsModel(const RobotModel& robot, double armsOutside) {
+  const RobotProfile& p = *robot.profile();
+  const std::vector<Eigen::Isometry3d> poses = standingLinkPoses(robot);
+  const Eigen::Isometry3d& left = poses[static_cast<std::size_t>(p.soles[0])];
+  EXPECT_NEAR(left.translation().z(), 0.0, 1e-12);
+  EXPECT_NEAR(left.translation().y(), p.step_width / 2, 1e-12);
+  EXPECT_TRUE(left.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-9));  // flat, facing x
+  EXPECT_NEAR(poses[0].translation().z(), p.waist_height, 1e-4);
+  for (int h = 0; h < 2; ++h) {
+    const Eigen::Vector3d normal =
+        poses[static_cast<std::size_t>(p.hands[static_cast<std::size_t>(h)])].linear() *
+        p.palmNormal(h);
+    EXPECT_GT((h == 0 ? -1.0 : 1.0) * normal.y(), 0.9) << h;
+  }
+  // The CoM stands over the feet, near the walking height.
+  const Eigen::Vector3d com = centerOfMass(robot, poses);
+  EXPECT_LT(std::abs(com.x()), p.sole_length / 4) << com.transpose();
+  EXPECT_NEAR(com.z(), p.walking_com_height, 0.05) << com.transpose();
+
+  const Extents e = standingExtents(robot);
+  const RobotSpec& v = p.volumes;
+  ASSERT_FALSE(e.trunk.empty());
+  ASSERT_FALSE(e.knees.empty());
+  EXPECT_NEAR(e.trunk.min.z(), 0.0, 1e-9);  // the soles' undersides
+  EXPECT_LE(e.trunk.max.z(), v.height);
+  EXPECT_GE(e.trunk.min.x(), -v.depth / 2);
+  EXPECT_LE(e.trunk.max.x(), v.depth / 2);
+  EXPECT_GE(e.trunk.min.y(), -v.width / 2);
+  EXPECT_LE(e.trunk.max.y(), v.width / 2);
+  EXPECT_LE(e.knees.max.x(), v.depth / 2 + v.knee_depth);
+  EXPECT_GT(e.knees.max.x(), v.depth / 2 - 0.1);  // the knee volume is where the knees are
+  EXPECT_LE(e.knees.max.z(), v.knee_height);
+  EXPECT_LE(e.knees.max.y() - e.knees.min.y(), v.knee_width);
+  EXPECT_GE(e.arms.min.x(), -v.depth / 2);
+  EXPECT_LE(e.arms.max.x(), v.depth / 2);
+  EXPECT_NEAR(e.arms.max.y(), v.width / 2 + armsOutside, 0.001);
+  EXPECT_NEAR(e.arms.min.y(), -v.width / 2 - armsOutside, 0.001);
+  EXPECT_LE(e.arms.max.z(), v.height);
+}
+
+TEST(RobotProfile, Hrp2sFiguresAreThoseOfItsModel) {
+  const RobotModel robot = hrp2();
+  const RobotProfile& p = *robot.profile();
+  // Derived: the sole rectangle from the collision box under each sole frame, the step width
+  // from the standing posture. They are the footstep planner's defaults, HRP-2's.
+  const FootstepSettings defaults;
+  EXPECT_DOUBLE_EQ(p.sole_length, defaults.sole_length);
+  EXPECT_DOUBLE_EQ(p.sole_width, defaults.sole_width);
+  EXPECT_NEAR(p.step_width, defaults.step_width, 1e-12);
+  // The elbows and wrists hang up to 6.2 cm outside the footprint: the motion's 3D link checks
+  // see them, the planning volumes do not (docs/formats.md).
+  expectProfileFitsModel(robot, 0.062);
+  // The same volumes as the reference scenes and the planner's defaults.
+  const RobotSpec& v = p.volumes;
+  const RobotSpec plannerDefaults;
+  EXPECT_EQ(v.depth, plannerDefaults.depth);
+  EXPECT_EQ(v.width, plannerDefaults.width);
+  EXPECT_EQ(v.height, plannerDefaults.height);
+  EXPECT_EQ(v.grasp_gap, plannerDefaults.grasp_gap);
+  EXPECT_EQ(v.hand_depth, plannerDefaults.hand_depth);
+  EXPECT_EQ(v.hand_width, plannerDefaults.hand_width);
+  EXPECT_EQ(v.knee_depth, plannerDefaults.knee_depth);
+  EXPECT_EQ(v.knee_width, plannerDefaults.knee_width);
+  EXPECT_EQ(v.knee_height, plannerDefaults.knee_height);
+}
+
 TEST(RobotProfile, AProfileNamedIsReadInsteadOfTheOneBeside) {
   const test::TempDir dir;
   std::filesystem::copy_file(test::sourceFile("assets/hrp2/hrp2.urdf"), dir.path() / "r.urdf");
@@ -458,6 +585,19 @@ TEST(RobotProfile, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(format.find("format: unknown format"), std::string::npos) << format;
   const std::string posture = errorOf(replaced("\"RLEG_JOINT3\": 50", "\"RLEG_JOINT3\": \"bent\""));
   EXPECT_NE(posture.find("standing.posture_deg.RLEG_JOINT3"), std::string::npos) << posture;
+  const std::string palm = errorOf(replaced("[0, -1, 0]", "[0, 0, 0]"));
+  EXPECT_NE(palm.find("body.palm_normal: must not be the zero vector"), std::string::npos) << palm;
+  const std::string knees = errorOf(replaced("[0.08, 0.32, 0.6]", "[0.08, 0.32]"));
+  EXPECT_NE(knees.find("planning.knees"), std::string::npos) << knees;
+  // A sole the collision shapes do not give must be written.
+  const std::string sole =
+      errorOf(replaced("\"left_sole\", \"right_sole\"", "\"left_hand\", \"right_sole\""));
+  EXPECT_NE(sole.find("body: no \"sole\" [length, width], and no collision box of 'left_hand'"),
+            std::string::npos)
+      << sole;
+  EXPECT_EQ(errorOf(replaced("\"left_sole\", \"right_sole\"", "\"left_hand\", \"right_sole\"")
+                        .replace(good.find("\"com_height\""), 0, "\"sole\": [0.2, 0.1], ")),
+            "");
 }
 
 // Central differences of forward kinematics along each velocity direction.

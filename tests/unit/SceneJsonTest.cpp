@@ -114,13 +114,77 @@ TEST(SceneJson, ExplicitGraspListIsKept) {
   EXPECT_EQ(again.grasps[0], scene.grasps[0]);
 }
 
+TEST(SceneJson, TheRobotsPlanningVolumesAreItsProfilesWhereTheSceneWritesNone) {
+  test::TempDir dir;
+  dir.write("robot.urdf", "<robot name=\"r\"/>\n");
+  dir.write("robot.profile.json", R"({"planning": {"footprint": [0.4, 0.7], "height": 1.6,
+    "grasp_gap": 0.1, "hands": [0.11, 0.09], "knees": [0.05, 0.3, 0.5]}})");
+  const auto sceneWith = [&](const std::string& robot) {
+    return dir.write("s.json", R"({"format": "pivot-scene/1", "bounds": [0, 0, 5, 5],
+      "object": {"size": [0.5, 0.5, 0.7]}, "robot": {"model": "robot.urdf")" +
+                                   robot + R"(}, "start": [1, 1, 0], "goal": [4, 4, 0]})");
+  };
+  // The profile beside the URDF gives every volume.
+  const Scene fromProfile = loadScene(sceneWith(""));
+  EXPECT_EQ(fromProfile.robot.depth, 0.4);
+  EXPECT_EQ(fromProfile.robot.width, 0.7);
+  EXPECT_EQ(fromProfile.robot.height, 1.6);
+  EXPECT_EQ(fromProfile.robot.grasp_gap, 0.1);
+  EXPECT_EQ(fromProfile.robot.hand_depth, 0.11);
+  EXPECT_EQ(fromProfile.robot.hand_width, 0.09);
+  EXPECT_EQ(fromProfile.robot.knee_depth, 0.05);
+  EXPECT_EQ(fromProfile.robot.knee_width, 0.3);
+  EXPECT_EQ(fromProfile.robot.knee_height, 0.5);
+  // The grasps stand the profile's grasp gap from the faces.
+  ASSERT_EQ(fromProfile.grasps.size(), 4u);
+  EXPECT_NEAR(fromProfile.grasps[0].x, 0.25 + 0.1 + 0.2, 1e-12);
+  // Saved, the scene still says only what it said.
+  const Json saved = sceneToJson(fromProfile);
+  EXPECT_EQ(saved["robot"].size(), 1u) << saved["robot"].dump();
+
+  // What the scene writes wins, and is saved.
+  const Scene own = loadScene(sceneWith(R"(, "footprint": [0.3, 0.5], "knees": [0, 0.3, 0.5])"));
+  EXPECT_EQ(own.robot.depth, 0.3);
+  EXPECT_EQ(own.robot.knee_depth, 0.0);
+  EXPECT_EQ(own.robot.hand_depth, 0.11);
+  const Json ownSaved = sceneToJson(own);
+  EXPECT_EQ(ownSaved["robot"]["footprint"], Json::array({0.3, 0.5}));
+  EXPECT_EQ(ownSaved["robot"]["knees"], Json::array({0.0, 0.3, 0.5}));
+  EXPECT_FALSE(ownSaved["robot"].contains("hands"));
+  // Edited away from the profile's, a volume is saved.
+  Scene edited = fromProfile;
+  edited.robot.hand_width = 0.2;
+  EXPECT_EQ(sceneToJson(edited)["robot"]["hands"], Json::array({0.11, 0.2}));
+
+  // A profile named but not there, and a profile whose volumes are wrong, are refused by name.
+  try {
+    loadScene(sceneWith(R"(, "profile": "nowhere.profile.json")"));
+    ADD_FAILURE() << "a missing profile was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.profile: file 'nowhere.profile.json' not found"),
+              std::string::npos)
+        << e.what();
+  }
+  dir.write("robot.profile.json", R"({"planning": {"footprint": [0.4, 0.7], "height": 1.6,
+    "grasp_gap": 0.1, "hands": [0.11, -1], "knees": [0.05, 0.3, 0.5]}})");
+  try {
+    loadScene(sceneWith(""));
+    ADD_FAILURE() << "a negative hand width was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.profile.json: planning.hands[1]: must be > 0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SceneJson, AMovedSceneStillFindsItsFiles) {
   test::TempDir dir;
   std::filesystem::create_directories(dir.path() / "project/assets");
   std::filesystem::create_directories(dir.path() / "project/scenes/copies");
   std::filesystem::create_directories(dir.path() / "elsewhere");
   dir.write("project/assets/robot.urdf", "<robot name=\"r\"/>\n");
-  dir.write("project/assets/robot.profile.json", "{}\n");
+  dir.write("project/assets/robot.profile.json", R"({"planning": {"footprint": [0.4, 0.7],
+    "height": 1.6, "grasp_gap": 0.1, "hands": [0.1, 0.1], "knees": [0.05, 0.3, 0.5]}})");
   dir.write("project/scenes/m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const auto file = dir.write("project/scenes/s.json", R"({"format": "pivot-scene/1",
     "bounds": [0, 0, 5, 5], "object": {"size": [0.5, 0.5, 0.7]},

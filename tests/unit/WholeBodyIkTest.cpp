@@ -54,8 +54,7 @@ TEST(WholeBodyIk, FeetAndComExactAndHandsOnReachablePoints) {
   EXPECT_LT(report.hand_error[1], 1e-6);
   const auto& poses = ik.linkPoses();
   for (int h = 0; h < 2; ++h) {
-    const Eigen::Vector3d normal =
-        poses[ik.frameLinks()[2 + h]].linear() * WholeBodyIk::palmNormalInHand(h);
+    const Eigen::Vector3d normal = poses[ik.frameLinks()[2 + h]].linear() * ik.palmNormalInHand(h);
     EXPECT_LT(std::acos(normal.dot(*t.palm_normals[h])), ik.settings().palm_cone + 1e-3);
   }
   // The waist is upright.
