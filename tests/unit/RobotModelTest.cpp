@@ -35,6 +35,9 @@ RobotModel testArm() {
 RobotModel hrp2() {
   return RobotModel::load(sourceFile("assets/hrp2/hrp2.urdf"));
 }
+RobotModel talosLike() {
+  return RobotModel::load(sourceFile("assets/talos_like/talos_like.urdf"));
+}
 
 // The InputError message `load` throws for this URDF text, or "" when it loads.
 std::string loadError(const TempDir& dir, const std::string& name, const std::string& xml) {
@@ -541,6 +544,21 @@ TEST(RobotProfile, Hrp2sFiguresAreThoseOfItsModel) {
   EXPECT_EQ(v.knee_depth, plannerDefaults.knee_depth);
   EXPECT_EQ(v.knee_width, plannerDefaults.knee_width);
   EXPECT_EQ(v.knee_height, plannerDefaults.knee_height);
+}
+
+TEST(RobotProfile, TalosLikesFiguresAreThoseOfItsModel) {
+  const RobotModel robot = talosLike();
+  ASSERT_NE(robot.profile(), nullptr);
+  const RobotProfile& p = *robot.profile();
+  EXPECT_EQ(robot.dof(), 32);  // TALOS's: 2 x 6 legs, 2 torso, 2 x 7 arms, 2 grippers, 2 head
+  EXPECT_EQ(p.legs.size(), 12u);
+  EXPECT_DOUBLE_EQ(p.sole_length, 0.21);
+  EXPECT_DOUBLE_EQ(p.sole_width, 0.13);
+  EXPECT_NEAR(p.step_width, 0.17, 1e-12);
+  EXPECT_NEAR(robot.totalMass(), 95.0, 0.5);
+  // Its footprint is as wide as its elbows while it holds the box (0.37 m out from the chest's
+  // mid-plane, 0.045 m in radius); standing, the arms hang 4.5 cm inside it.
+  expectProfileFitsModel(robot, -0.045);
 }
 
 TEST(RobotProfile, AProfileNamedIsReadInsteadOfTheOneBeside) {
