@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -133,10 +134,17 @@ int runDemo(const DemoArgs& args) {
   // Contact sheet: start, the first two regrasps, goal, and the physics where it ends (the
   // simulated robot and box see-through over the planned ones).
   std::vector<std::pair<double, std::string>> moments = {{0.0, "start"}};
-  int releases = 0;
-  for (const MotionEvent& e : motion.motion.events)
-    if (e.type == MotionEventType::Release && releases < 2)
-      moments.push_back({e.t, "regrasp " + std::to_string(++releases)});
+  // A release is a regrasp when the hands grasp the box again after it; the last one, at the
+  // goal, is not.
+  const std::vector<MotionEvent>& events = motion.motion.events;
+  int regrasps = 0;
+  for (std::size_t i = 0; i < events.size() && regrasps < 2; ++i) {
+    if (events[i].type != MotionEventType::Release) continue;
+    const bool graspedAgain =
+        std::any_of(events.begin() + static_cast<std::ptrdiff_t>(i) + 1, events.end(),
+                    [](const MotionEvent& later) { return later.type == MotionEventType::Grasp; });
+    if (graspedAgain) moments.push_back({events[i].t, "regrasp " + std::to_string(++regrasps)});
+  }
   moments.push_back({motion.motion.frames.back().t, "goal"});
   const double physicsEnd = simulation.simulated.frames.back().t;
   moments.push_back({physicsEnd, simulation.ok ? "MuJoCo: at the goal" : "MuJoCo: failed"});

@@ -58,6 +58,13 @@ contains "demo physics" "$out" "physics: "
 for f in plan.json trace.json motion.json simulation.json contact_sheet.png; do
   [ -s "$tmp/demo/$f" ] || fail "demo did not write $f"
 done
+# A second humanoid from its files alone: the TALOS-like robot's volumes come from its profile,
+# and its motion passes every check and runs in MuJoCo to the goal.
+expect 0 "demo of the TALOS-like robot" -- "$pivot" demo scenes/talos_open_room.json --out "$tmp/demo_talos"
+contains "TALOS-like footprint from its profile" "$out" "footprint 0.40 x 0.84 m, height 1.75 m"
+contains "TALOS-like motion" "$out" "motion: "
+contains "TALOS-like physics" "$out" "physics: upright, box at its goal"
+[ -s "$tmp/demo_talos/contact_sheet.png" ] || fail "the TALOS-like demo drew no contact sheet"
 expect 0 "render a motion frame" -- "$pivot" render scenes/two_passages.json --plan "$tmp/demo/plan.json" --motion "$tmp/demo/motion.json" --time 96 --camera perspective --size 160x120 --out "$tmp/motion_frame.png"
 expect 2 "render a motion past its end" -- "$pivot" render scenes/two_passages.json --motion "$tmp/demo/motion.json" --time 100000 --out "$tmp/x.png"
 contains "motion past its end message" "$err" "lasts"
