@@ -1,6 +1,8 @@
 #include "PlannerOptions.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
 
@@ -54,26 +56,39 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
           },
           "ADDITION"));
   app.add_flag("--no-optimize", no_optimize, "skip path optimization");
-  app.add_option(
-         "--visibility-stop", visibility_stop,
-         "the visibility PRM stops after this many samples in a row add no guard (default 200)")
-      ->check(integerIn(1, 1000000000));
-  app.add_option("--visibility-cap", visibility_cap,
-                 "the visibility PRM also stops at this many guards and connectors (default " +
-                     std::to_string(RegraspSettings{}.visibility_max_nodes) + ")")
-      ->check(integerIn(1, 1000000000));
+  const RegraspSettings defaults;
+  for (const Setting<RegraspSettings>& setting : regraspSettingsTable()) {
+    std::string option = std::string("--") + setting.name;
+    std::replace(option.begin(), option.end(), '_', '-');
+    app.add_option(option, settings[setting.name],
+                   std::string(setting.doc) + " (default " + settingText(setting, defaults) +
+                       ", in " + setting.range() + ")")
+        ->check(CLI::Validator(
+            [&setting](std::string& text) -> std::string {
+              RegraspSettings scratch;
+              char* end = nullptr;
+              const double v = std::strtod(text.c_str(), &end);
+              if (end != text.c_str() && *end == '\0' && setting.set(scratch, v)) return "";
+              return std::string("expected ") +
+                     (setting.isInteger() ? "an integer " : "a number ") + "in " + setting.range() +
+                     ", got '" + text.substr(0, 40) + "'";
+            },
+            ""))
+        ->type_name(setting.isInteger() ? "INT" : "NUMBER");
+  }
 }
 
 RegraspSettings PlannerOptions::settingsFor(const Scene& scene) const {
-  RegraspSettings s;
+  RegraspSettings s = sceneRegraspSettings(scene);
   s.method = findMethod(method).value_or(PlannerMethod::Full);
   for (const std::string& name : without)  // names checked when parsed
     if (const auto a = findAddition(name)) s.without.set(static_cast<std::size_t>(*a));
-  s.seed = seed.value_or(scene.planner.seed);
-  s.time_limit_s = time_limit_s.value_or(scene.planner.time_limit_s);
+  if (seed) s.seed = *seed;
+  if (time_limit_s) s.time_limit_s = *time_limit_s;
   s.optimize = !no_optimize;
-  if (visibility_stop) s.visibility_stop = *visibility_stop;
-  if (visibility_cap) s.visibility_max_nodes = *visibility_cap;
+  for (const Setting<RegraspSettings>& setting : regraspSettingsTable())
+    if (const auto it = settings.find(setting.name); it != settings.end() && it->second)
+      setting.set(s, *it->second);  // checked when parsed
   return s;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,13 +20,13 @@ struct PlannerOptions {
   std::string method = "full";  ///< checked against plannerMethods() when parsed
   std::vector<std::string> without;
   bool no_optimize = false;
-  std::optional<int> visibility_stop;
-  std::optional<int> visibility_cap;
+  /// The settings of regraspSettingsTable() given on the command line, by name.
+  std::map<std::string, std::optional<double>> settings;
 
-  /// Adds --planner, --without, --time-limit, --no-optimize, --visibility-stop,
-  /// --visibility-cap (and --seed when asked).
+  /// Adds --planner, --without, --time-limit, --no-optimize, one option per setting of
+  /// regraspSettingsTable() (--visibility-stop, ...), and --seed when asked.
   void addTo(CLI::App& app, bool withSeed);
-  /// The settings for `scene`: scene values, overridden by the options given.
+  /// The settings for `scene`: its own (sceneRegraspSettings), overridden by the options given.
   RegraspSettings settingsFor(const Scene& scene) const;
 };
 

@@ -43,6 +43,7 @@ pivot_stage(geometry SOURCES geometry/PlanarPath.cpp)
 pivot_stage(scene USES geometry SOURCES
   scene/AtomicFile.cpp scene/JsonReader.cpp scene/Scene.cpp scene/SceneJson.cpp
   scene/RobotVolumes.cpp)
+pivot_stage(settings USES scene SOURCES settings/SettingsTable.cpp)
 pivot_stage(steering USES geometry SOURCES
   steering/ReedsShepp.cpp steering/Dubins.cpp steering/WalkingSteering.cpp)
 pivot_stage(collision USES scene LIBRARIES fcl assimp::assimp SOURCES
@@ -55,7 +56,7 @@ pivot_stage(trace USES roadmap scene SOURCES
 pivot_stage(plan USES collision SOURCES
   plan/Plan.cpp plan/PlanJson.cpp plan/PlanValidator.cpp plan/PlanPlayback.cpp
   plan/MotionTime.cpp)
-pivot_stage(regrasp USES plan steering roadmap trace SOURCES
+pivot_stage(regrasp USES plan steering roadmap trace settings SOURCES
   regrasp/PlannerSettings.cpp regrasp/ConfigurationSampler.cpp regrasp/WalkRoadmap.cpp
   regrasp/PassageGaps.cpp regrasp/VisibilityPrm.cpp regrasp/MultiplexedRoadmaps.cpp
   regrasp/PlanExtraction.cpp regrasp/Reachability.cpp regrasp/TransferConnect.cpp

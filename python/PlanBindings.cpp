@@ -21,7 +21,7 @@ RegraspSettings settingsFor(const Scene& scene, std::optional<std::uint64_t> see
                             const std::string& method, std::optional<double> timeLimit,
                             const std::vector<std::string>& without, bool optimize,
                             std::optional<int> visibilityStop, std::optional<int> visibilityCap) {
-  RegraspSettings s;
+  RegraspSettings s = sceneRegraspSettings(scene);
   const auto found = findMethod(method);
   if (!found)
     throw InputError("method: unknown planner '" + method + "'; the planners are " + methodNames());

@@ -6,6 +6,7 @@ include(GoogleTest)
 # Unit tests of our own code.
 add_executable(pivot_unit_tests
   unit/Pose2Test.cpp
+  unit/SettingsTableTest.cpp
   unit/PlanarPathTest.cpp
   unit/ReedsSheppPropertyTest.cpp
   unit/DubinsTest.cpp

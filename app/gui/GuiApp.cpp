@@ -54,6 +54,16 @@ void showInSaveAs(GuiState& state, const std::filesystem::path& file) {
   std::snprintf(state.saveAs.data(), state.saveAs.size(), "%s", file.c_str());
 }
 
+// The run settings a newly opened scene asks for (its planner section), with the method and
+// additions the user chose kept.
+void adoptSceneSettings(GuiState& state, const Scene& scene) {
+  RegraspSettings s = sceneRegraspSettings(scene);
+  s.method = state.settings.method;
+  s.without = state.settings.without;
+  s.optimize = state.settings.optimize;
+  state.settings = s;
+}
+
 }  // namespace
 
 GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scene)
@@ -64,6 +74,7 @@ GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scen
     state_.scene = emptyRoom();
   } else {
     state_.scene = loadScene(scene);
+    adoptSceneSettings(state_, state_.scene);
     state_.path = scene;
     showInSaveAs(state_, scene);
     rememberFile(state_.recent, scene);
@@ -99,10 +110,12 @@ bool GuiApp::animating() const {
 bool GuiApp::open(const std::filesystem::path& file) {
   try {
     Scene scene = loadScene(file);
+    sceneRegraspSettings(scene);  // its planner section is checked before anything changes
     state_.job.cancel();
     state_.job.join();
     state_.job.take();
     state_.scene = std::move(scene);
+    adoptSceneSettings(state_, state_.scene);
     state_.path = file;
     showInSaveAs(state_, file);
     state_.history.clear();

@@ -548,8 +548,27 @@ void GuiApp::plannerPanel() {
   }
   hint("the Reeds-Shepp radius of the box's supporting edge: how tightly a transfer turns (m)");
   w.track();
-  sliderInt("visibility stop", state_.settings.visibility_stop, 10, 2000);
-  hint("the visibility PRM stops after this many samples in a row add no guard");
+  if (ImGui::TreeNode("settings")) {
+    // Every setting of the planner's table, as `pivot plan --NAME` and the scene's planner
+    // section have them; a value outside its range is not taken.
+    for (const Setting<RegraspSettings>& setting : regraspSettingsTable()) {
+      double value = setting.get(settings);
+      const std::string label = *setting.unit
+                                    ? std::string(setting.name) + " (" + setting.unit + ")"
+                                    : std::string(setting.name);
+      bool changed = false;
+      if (setting.isInteger()) {
+        int v = static_cast<int>(value);
+        changed = ImGui::InputInt(label.c_str(), &v);
+        value = v;
+      } else {
+        changed = ImGui::InputDouble(label.c_str(), &value, 0.0, 0.0, "%g");
+      }
+      if (changed) setting.set(settings, value);
+      hint((std::string(setting.doc) + "; in " + setting.range()).c_str());
+    }
+    ImGui::TreePop();
+  }
 
   // Plan and Cancel each keep their place, the one that does not apply greyed out: a double
   // click on Plan must not cancel the run it started.

@@ -119,3 +119,68 @@ std::optional<Addition> findAddition(std::string_view name) {
 }
 
 }  // namespace pivot
+
+namespace pivot {
+
+namespace {
+
+using S = RegraspSettings;
+using Entry = Setting<RegraspSettings>;
+using IntField = int& (*)(S&);
+using DoubleField = double& (*)(S&);
+
+const std::array kSettings{
+    Entry{"clearance", "m",
+          "every motion of the planner and of the optimizer's shortcuts keeps this far from the "
+          "obstacles",
+          0.0, 0.1, DoubleField{[](S& s) -> double& { return s.clearance; }}},
+    Entry{"visibility_stop", "",
+          "the visibility PRM stops after this many samples in a row add no guard (the paper's N)",
+          1, 1e9, IntField{[](S& s) -> int& { return s.visibility_stop; }}},
+    Entry{"visibility_cap", "",
+          "the visibility PRM also stops at this many guards and connectors (critical nodes, "
+          "start and goal do not count; addition visibility-cap)",
+          1, 1e9, IntField{[](S& s) -> int& { return s.visibility_max_nodes; }}},
+    Entry{"visibility_radius", "m",
+          "guards farther than this are not tried for visibility (addition near-guards)", 0.01, 1e6,
+          DoubleField{[](S& s) -> double& { return s.visibility_radius; }}},
+    Entry{"critical_resolution", "m",
+          "step through the blocked stretches of an edge when finding critical configurations",
+          0.001, 1.0, DoubleField{[](S& s) -> double& { return s.critical_resolution; }}},
+    Entry{"grasp_neighbors", "",
+          "connection attempts per new manipulation-roadmap node (at most 2 within its "
+          "component)",
+          1, 1000, IntField{[](S& s) -> int& { return s.grasp_neighbors; }}},
+    Entry{"grasp_radius", "m", "planar radius of those attempts", 0.01, 1e6,
+          DoubleField{[](S& s) -> double& { return s.grasp_radius; }}},
+    Entry{"diffusion_max_nodes", "", "diffusion gives up after this many nodes (failed)", 1, 1e9,
+          IntField{[](S& s) -> int& { return s.diffusion_max_nodes; }}},
+    Entry{"diffusion_step", "m", "the diffusion's first extension step; it tunes itself", 0.01,
+          100.0, DoubleField{[](S& s) -> double& { return s.diffusion_step; }}},
+    Entry{"diffusion_domain", "m", "the dynamic-domain radius of a node whose extension failed",
+          0.01, 100.0, DoubleField{[](S& s) -> double& { return s.diffusion_domain; }}},
+    Entry{"walk_nodes", "", "nodes of the walking roadmap, the PRM of the robot alone", 1, 1e6,
+          IntField{[](S& s) -> int& { return s.walk.nodes; }}},
+    Entry{"walk_neighbors", "", "connection attempts per new walking-roadmap node, nearest first",
+          1, 1000, IntField{[](S& s) -> int& { return s.walk.neighbors; }}},
+    Entry{"walk_connect_radius", "m", "no walking-roadmap connection is tried beyond this", 0.01,
+          1e6, DoubleField{[](S& s) -> double& { return s.walk.connect_radius; }}},
+};
+
+}  // namespace
+
+std::span<const Setting<RegraspSettings>> regraspSettingsTable() {
+  return kSettings;
+}
+
+RegraspSettings sceneRegraspSettings(const Scene& scene) {
+  RegraspSettings s;
+  s.seed = scene.planner.seed;
+  s.time_limit_s = scene.planner.time_limit_s;
+  if (scene.extra.contains("planner"))
+    readSettings(regraspSettingsTable(),
+                 JsonReader(scene.extra.at("planner"), scene.source.string(), "planner"), s);
+  return s;
+}
+
+}  // namespace pivot

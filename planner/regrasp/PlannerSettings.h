@@ -10,6 +10,8 @@
 
 #include "plan/MotionTime.h"
 #include "regrasp/WalkRoadmap.h"
+#include "scene/Scene.h"
+#include "settings/SettingsTable.h"
 
 namespace pivot {
 
@@ -100,5 +102,16 @@ struct RegraspSettings {
   /// What the search weighs: seconds of robot motion, a regrasp its walk and grasp changes.
   MotionTimeModel motion_time;
 };
+
+/// The numbers of RegraspSettings a run may change, declared once (docs/planner.md, "Settings
+/// and defaults"): the scene's `planner` section, `pivot plan --NAME`, the GUI's planner panel.
+/// The seed and time limit are the scene's own; method, additions and `optimize` have their own
+/// options.
+std::span<const Setting<RegraspSettings>> regraspSettingsTable();
+
+/// The settings a scene asks for: its seed and time limit, and the table's settings its
+/// `planner` section writes ("planner": {"visibility_stop": 300}), over RegraspSettings'
+/// defaults. Throws InputError "scene.json: planner.visibility_stop: must be ...".
+RegraspSettings sceneRegraspSettings(const Scene& scene);
 
 }  // namespace pivot

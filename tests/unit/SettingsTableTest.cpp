@@ -1,0 +1,92 @@
+// The planner's settings table: what it accepts, what the scene's planner section sets, and
+// that docs/planner.md lists every setting with its option, default and range.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "TestFiles.h"
+#include "regrasp/PlannerSettings.h"
+#include "scene/SceneJson.h"
+
+namespace pivot {
+namespace {
+
+const Setting<RegraspSettings>& settingNamed(const std::string& name) {
+  for (const Setting<RegraspSettings>& s : regraspSettingsTable())
+    if (s.name == name) return s;
+  throw std::runtime_error("no setting " + name);
+}
+
+TEST(SettingsTable, SetsOnlyValuesInRangeAndIntegersWhereCounted) {
+  RegraspSettings s;
+  const Setting<RegraspSettings>& stop = settingNamed("visibility_stop");
+  EXPECT_TRUE(stop.isInteger());
+  EXPECT_TRUE(stop.set(s, 300));
+  EXPECT_EQ(s.visibility_stop, 300);
+  EXPECT_FALSE(stop.set(s, 0));       // below its range
+  EXPECT_FALSE(stop.set(s, 2.5));     // not a count
+  EXPECT_EQ(s.visibility_stop, 300);  // left as it was
+  const Setting<RegraspSettings>& walk = settingNamed("walk_connect_radius");
+  EXPECT_TRUE(walk.set(s, 2.25));
+  EXPECT_EQ(s.walk.connect_radius, 2.25);  // nested members too
+  EXPECT_EQ(settingText(walk, s), "2.25 m");
+  EXPECT_EQ(settingText(stop, RegraspSettings{}), "200");
+  // Names are unique, defaults inside their ranges.
+  std::set<std::string> names;
+  for (const Setting<RegraspSettings>& setting : regraspSettingsTable()) {
+    EXPECT_TRUE(names.insert(setting.name).second) << setting.name;
+    RegraspSettings d;
+    EXPECT_TRUE(setting.set(d, setting.get(RegraspSettings{}))) << setting.name;
+  }
+}
+
+TEST(SettingsTable, TheScenesPlannerSectionSetsThemAndNamesABadOne) {
+  const test::TempDir dir;
+  const auto scene = [&](const std::string& planner) {
+    return loadScene(dir.write("s.json", R"({"format": "pivot-scene/1", "bounds": [0, 0, 5, 5],
+      "object": {"size": [0.5, 0.5, 0.7]}, "start": [1, 1, 0], "goal": [4, 4, 0],
+      "planner": {"seed": 7, )" + planner + "}}"));
+  };
+  const Scene asked = scene(R"("visibility_stop": 50, "diffusion_step": 0.4)");
+  const RegraspSettings s = sceneRegraspSettings(asked);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.visibility_stop, 50);
+  EXPECT_EQ(s.diffusion_step, 0.4);
+  EXPECT_EQ(s.grasp_neighbors, RegraspSettings{}.grasp_neighbors);
+  // Saved, the scene keeps them.
+  EXPECT_EQ(sceneToJson(asked)["planner"]["visibility_stop"], 50);
+  try {
+    sceneRegraspSettings(scene(R"("visibility_stop": 0)"));
+    ADD_FAILURE() << "a visibility stop of 0 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "s.json: planner.visibility_stop: must be an integer in [1, 1e+09], got 0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SettingsTable, TheDocsListEverySettingWithItsOptionDefaultAndRange) {
+  std::ifstream in(test::sourceFile("docs/planner.md"));
+  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(docs.empty());
+  const RegraspSettings defaults;
+  for (const Setting<RegraspSettings>& setting : regraspSettingsTable()) {
+    std::string option = std::string("--") + setting.name;
+    std::replace(option.begin(), option.end(), '_', '-');
+    const std::string row = "| `" + std::string(setting.name) + "` | `" + option + "` | " +
+                            settingText(setting, defaults) + " | " + setting.range() + " |";
+    EXPECT_NE(docs.find(row), std::string::npos)
+        << "docs/planner.md, \"Settings and defaults\", lacks the row\n"
+        << row;
+  }
+}
+
+}  // namespace
+}  // namespace pivot
