@@ -1,12 +1,11 @@
 #include "PlannerOptions.h"
 
-#include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 #include <iostream>
 #include <limits>
 
 #include "OptionChecks.h"
+#include "SettingOptions.h"
 
 namespace pivot::app {
 
@@ -56,26 +55,7 @@ void PlannerOptions::addTo(CLI::App& app, bool withSeed) {
           },
           "ADDITION"));
   app.add_flag("--no-optimize", no_optimize, "skip path optimization");
-  const RegraspSettings defaults;
-  for (const Setting<RegraspSettings>& setting : regraspSettingsTable()) {
-    std::string option = std::string("--") + setting.name;
-    std::replace(option.begin(), option.end(), '_', '-');
-    app.add_option(option, settings[setting.name],
-                   std::string(setting.doc) + " (default " + settingText(setting, defaults) +
-                       ", in " + setting.range() + ")")
-        ->check(CLI::Validator(
-            [&setting](std::string& text) -> std::string {
-              RegraspSettings scratch;
-              char* end = nullptr;
-              const double v = std::strtod(text.c_str(), &end);
-              if (end != text.c_str() && *end == '\0' && setting.set(scratch, v)) return "";
-              return std::string("expected ") +
-                     (setting.isInteger() ? "an integer " : "a number ") + "in " + setting.range() +
-                     ", got '" + text.substr(0, 40) + "'";
-            },
-            ""))
-        ->type_name(setting.isInteger() ? "INT" : "NUMBER");
-  }
+  addSettingOptions(app, regraspSettingsTable(), settings);
 }
 
 RegraspSettings PlannerOptions::settingsFor(const Scene& scene) const {
@@ -86,9 +66,7 @@ RegraspSettings PlannerOptions::settingsFor(const Scene& scene) const {
   if (seed) s.seed = *seed;
   if (time_limit_s) s.time_limit_s = *time_limit_s;
   s.optimize = !no_optimize;
-  for (const Setting<RegraspSettings>& setting : regraspSettingsTable())
-    if (const auto it = settings.find(setting.name); it != settings.end() && it->second)
-      setting.set(s, *it->second);  // checked when parsed
+  applySettingOptions(regraspSettingsTable(), settings, s);
   return s;
 }
 

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -8,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "SettingOptions.h"
 #include "regrasp/PlannerSettings.h"
 #include "scene/Scene.h"
 
@@ -20,8 +20,7 @@ struct PlannerOptions {
   std::string method = "full";  ///< checked against plannerMethods() when parsed
   std::vector<std::string> without;
   bool no_optimize = false;
-  /// The settings of regraspSettingsTable() given on the command line, by name.
-  std::map<std::string, std::optional<double>> settings;
+  GivenSettings settings;  ///< of regraspSettingsTable()
 
   /// Adds --planner, --without, --time-limit, --no-optimize, one option per setting of
   /// regraspSettingsTable() (--visibility-stop, ...), and --seed when asked.

@@ -91,8 +91,8 @@ target_link_libraries(pivot_planner
 # the package's CMake file names a qhull include folder that no Debian package installs.
 find_path(PIVOT_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(PIVOT_MUJOCO_LIBRARY mujoco REQUIRED)
-pivot_stage(simulate USES motion SOURCES
-  simulate/BalanceStabilizer.cpp simulate/LimbTracking.cpp simulate/MujocoScene.cpp
+pivot_stage(simulate USES motion settings SOURCES
+  simulate/PhysicsSettings.cpp simulate/BalanceStabilizer.cpp simulate/LimbTracking.cpp simulate/MujocoScene.cpp
   simulate/PhysicsReplay.cpp simulate/SimulationReport.cpp)
 target_include_directories(pivot_stage_simulate PRIVATE ${PIVOT_MUJOCO_INCLUDE_DIR})
 add_library(pivot_simulate STATIC $<TARGET_OBJECTS:pivot_stage_simulate>)

@@ -9,6 +9,7 @@
 #include "Command.h"
 #include "OptionChecks.h"
 #include "SceneLoading.h"
+#include "SettingOptions.h"
 #include "VideoRecording.h"
 #include "motion/MotionJson.h"
 #include "robot/RobotModel.h"
@@ -29,7 +30,7 @@ struct SimulateArgs {
   std::string video;
   int fps = 30;
   double speed = 10.0;
-  PhysicsSettings physics;
+  GivenSettings physics;  ///< of physicsSettingsTable()
   // The scene's unless given.
   std::optional<double> box_mass;
   std::optional<double> box_friction;
@@ -77,11 +78,13 @@ int runSimulate(const SimulateArgs& args) {
   const Scene& scene = loaded->scene;
   Motion motion;
   std::optional<RobotModel> model;
+  PhysicsSettings physics;
   try {
     if (!args.out.empty()) checkWritable(args.out);
     if (!args.motion_out.empty()) checkWritable(args.motion_out);
     if (!args.video.empty()) checkWritable(args.video);
     motion = loadMotion(args.motion);
+    physics = physicsFor(scene);  // with the scene's physics section, checked
     auto urdf = findBeside(args.motion, motion.robot);
     if (!urdf) urdf = resolveScenePath(scene, motion.robot);
     if (!urdf) throw InputError(args.motion + ": robot: file '" + motion.robot + "' not found");
@@ -91,7 +94,7 @@ int runSimulate(const SimulateArgs& args) {
     return kBadInput;
   }
 
-  PhysicsSettings physics = args.physics;
+  applySettingOptions(physicsSettingsTable(), args.physics, physics);
   physics.box_mass_kg = args.box_mass.value_or(scene.object_mass);
   physics.box_friction = args.box_friction.value_or(scene.object_friction);
   physics.closed_loop = !args.open_loop;
@@ -141,7 +144,6 @@ void addSimulateCommand(CLI::App& app, CommandRun& run) {
   sub->add_option("--motion-out", args->motion_out,
                   "the robot and the box as simulated, as a pivot-motion/1 file (to render or "
                   "play back)");
-  PhysicsSettings& p = args->physics;
   sub->add_option("--video", args->video,
                   "also write a video (H.264 MP4 through ffmpeg): the motion's playback with the "
                   "simulated robot and box see-through over it");
@@ -158,36 +160,8 @@ void addSimulateCommand(CLI::App& app, CommandRun& run) {
                   "Coulomb friction of the box on the floor (default: the scene's "
                   "object.friction, 0.6 unless set)")
       ->check(positiveUpTo(5));
-  // The physics settings (docs/simulation.md), with the defaults they hold.
-  struct Knob {
-    const char* name;
-    double* value;
-    double lo, hi;
-    const char* help;
-  };
-  for (const Knob& k : std::initializer_list<Knob>{
-           {"--foot-friction", &p.foot_friction, 0, 5, "Coulomb friction of the soles"},
-           {"--foot-torsion", &p.foot_torsional_friction, 0, 1,
-            "torsional friction of the soles, m (moment per newton pressing)"},
-           {"--grip", &p.grasp_max_force_n, 0, 1e4, "the most force each hand's hold gives, N"},
-           {"--grip-torque", &p.grasp_max_torque_nm, 0, 1e4,
-            "the most torque each hand's hold gives, N m"},
-           {"--grasp-stiffness", &p.grasp_stiffness, 0, 1e7, "stiffness of each hand's hold, N/m"},
-           {"--grasp-damping", &p.grasp_damping, 0, 1e6, "damping of each hand's hold, N s/m"},
-           {"--leg-kp", &p.leg_kp, 0, 1e7, "servo stiffness of the leg joints, N m/rad"},
-           {"--leg-kd", &p.leg_kd, 0, 1e5, "servo damping of the leg joints, N m s/rad"},
-           {"--kp", &p.kp, 0, 1e7, "servo stiffness of the other joints, N m/rad"},
-           {"--kd", &p.kd, 0, 1e5, "servo damping of the other joints, N m s/rad"},
-           {"--armature", &p.armature, 0, 100, "reflected rotor inertia of each joint, kg m^2"},
-           {"--timestep", &p.timestep_s, 1e-5, 0.01, "physics step, s"},
-           {"--foot-damping", &p.balance.foot_damping, 1, 1e6,
-            "balance stabilizer: foot damping, N m s/rad (each standing sole turns at its moment "
-            "error over this)"},
-           {"--foot-return", &p.balance.return_s, 0.01, 100,
-            "balance stabilizer: time constant of the soles' turns going back to the plan, s"},
-           {"--dcm-gain", &p.balance.dcm_gain, 0, 10,
-            "balance stabilizer: the desired ZMP leads the plan's by this times the DCM's error"}})
-    sub->add_option(k.name, *k.value, k.help)->check(numberIn(k.lo, k.hi))->capture_default_str();
+  // The physics settings (docs/simulation.md, "Settings"), each an option.
+  addSettingOptions(*sub, physicsSettingsTable(), args->physics);
   sub->add_flag("--open-loop", args->open_loop,
                 "no feedback: the joints track the motion as it is, and the robot drifts with its "
                 "feet (by default the plan moves with the soles as they stand and each step "

@@ -62,6 +62,7 @@ void adoptSceneSettings(GuiState& state, const Scene& scene) {
   s.without = state.settings.without;
   s.optimize = state.settings.optimize;
   state.settings = s;
+  state.physics = physicsFor(scene);
 }
 
 }  // namespace
@@ -110,7 +111,9 @@ bool GuiApp::animating() const {
 bool GuiApp::open(const std::filesystem::path& file) {
   try {
     Scene scene = loadScene(file);
-    sceneRegraspSettings(scene);  // its planner section is checked before anything changes
+    // Its planner and physics sections are checked before anything changes.
+    sceneRegraspSettings(scene);
+    physicsFor(scene);
     state_.job.cancel();
     state_.job.join();
     state_.job.take();
@@ -351,7 +354,9 @@ void GuiApp::startSimulation() {
   state_.simulatedVersion = state_.motionVersion;
   *state_.simulationPercent = 0;
   *state_.simulationStop = false;
-  const PhysicsSettings physics = physicsFor(state_.scene);
+  PhysicsSettings physics = state_.physics;
+  physics.box_mass_kg = state_.scene.object_mass;
+  physics.box_friction = state_.scene.object_friction;
   // The worker gets copies: the editor may change the scene.
   state_.simulationJob = std::async(
       std::launch::async, [scene = state_.scene, motion = *motion, model = *robot_, physics,

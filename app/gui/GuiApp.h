@@ -76,6 +76,9 @@ struct GuiState {
 
   // Planning.
   RegraspSettings settings;
+  /// What "Simulate in MuJoCo" runs with: the scene's physics section when it was opened, as
+  /// the panel's fields then change it (the box's mass and friction stay the scene's).
+  PhysicsSettings physics;
   PlannerJob job;
   std::optional<Plan> plan;
   std::uint64_t planVersion = 0;     ///< bumped when a new plan arrives

@@ -51,6 +51,28 @@ void hint(const char* text) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
 }
 
+// One field per setting of a table, its doc and range in the tooltip; a value outside its
+// range is not taken.
+template <class S>
+void settingFields(std::span<const Setting<S>> table, S& s) {
+  for (const Setting<S>& setting : table) {
+    const std::string label = *setting.unit ? std::string(setting.name) + " (" + setting.unit + ")"
+                                            : std::string(setting.name);
+    double value = setting.get(s);
+    bool changed = false;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);  // room for the names
+    if (setting.isInteger()) {
+      int v = static_cast<int>(value);
+      changed = ImGui::InputInt(label.c_str(), &v);
+      value = v;
+    } else {
+      changed = ImGui::InputDouble(label.c_str(), &value, 0.0, 0.0, "%g");
+    }
+    if (changed) setting.set(s, value);
+    hint((std::string(setting.doc) + "; in " + setting.range()).c_str());
+  }
+}
+
 // A checkbox that shows or hides one layer.
 void layerBox(render::LayerSet& layers, const char* label, render::Layer l) {
   bool on = layers.has(l);
@@ -549,24 +571,8 @@ void GuiApp::plannerPanel() {
   hint("the Reeds-Shepp radius of the box's supporting edge: how tightly a transfer turns (m)");
   w.track();
   if (ImGui::TreeNode("settings")) {
-    // Every setting of the planner's table, as `pivot plan --NAME` and the scene's planner
-    // section have them; a value outside its range is not taken.
-    for (const Setting<RegraspSettings>& setting : regraspSettingsTable()) {
-      double value = setting.get(settings);
-      const std::string label = *setting.unit
-                                    ? std::string(setting.name) + " (" + setting.unit + ")"
-                                    : std::string(setting.name);
-      bool changed = false;
-      if (setting.isInteger()) {
-        int v = static_cast<int>(value);
-        changed = ImGui::InputInt(label.c_str(), &v);
-        value = v;
-      } else {
-        changed = ImGui::InputDouble(label.c_str(), &value, 0.0, 0.0, "%g");
-      }
-      if (changed) setting.set(settings, value);
-      hint((std::string(setting.doc) + "; in " + setting.range()).c_str());
-    }
+    // As `pivot plan --NAME` and the scene's planner section have them.
+    settingFields(regraspSettingsTable(), settings);
     ImGui::TreePop();
   }
 
@@ -698,6 +704,17 @@ void GuiApp::playbackPanel() {
       if (button("Cancel simulation")) *state_.simulationStop = true;
     } else if (robot_ && button("Simulate in MuJoCo")) {
       startSimulation();
+    }
+    if (ImGui::TreeNode("physics settings")) {
+      // As `pivot simulate --NAME` and the scene's physics section have them.
+      settingFields(physicsSettingsTable(), state_.physics);
+      ImGui::Checkbox("closed loop", &state_.physics.closed_loop);
+      hint(
+          "the plan moves with the soles as they stand, and each step lands its foot back "
+          "towards its planned place; off, the joints track the motion as it is");
+      ImGui::Checkbox("balance stabilizer", &state_.physics.stabilize);
+      hint("foot damping with DCM feedback, on top of the closed loop");
+      ImGui::TreePop();
     }
     if (state_.simulation) ImGui::Checkbox("show the simulation", &state_.showSimulation);
     if (!state_.simulationMessage.empty())

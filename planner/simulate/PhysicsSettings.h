@@ -1,6 +1,9 @@
 #pragma once
 
+#include <span>
+
 #include "scene/Scene.h"
+#include "settings/SettingsTable.h"
 #include "simulate/BalanceStabilizer.h"
 
 namespace pivot {
@@ -70,13 +73,13 @@ struct PhysicsSettings {
   double box_lost_m = 0.3;
 };
 
+/// The physics settings a run may change, declared once (docs/simulation.md, "Settings"): the
+/// scene's `physics` section, `pivot simulate --NAME`, the GUI's physics fields.
+std::span<const Setting<PhysicsSettings>> physicsSettingsTable();
+
 /// The defaults, with the box's mass and floor friction from the scene (`object.mass`,
-/// `object.friction`).
-inline PhysicsSettings physicsFor(const Scene& scene) {
-  PhysicsSettings s;
-  s.box_mass_kg = scene.object_mass;
-  s.box_friction = scene.object_friction;
-  return s;
-}
+/// `object.friction`) and the table's settings its `physics` section writes. Throws InputError
+/// "scene.json: physics.kp: must be in [0, 1e+07], got -1".
+PhysicsSettings physicsFor(const Scene& scene);
 
 }  // namespace pivot

@@ -13,6 +13,7 @@
 #include "TestFiles.h"
 #include "regrasp/PlannerSettings.h"
 #include "scene/SceneJson.h"
+#include "simulate/PhysicsSettings.h"
 
 namespace pivot {
 namespace {
@@ -72,20 +73,44 @@ TEST(SettingsTable, TheScenesPlannerSectionSetsThemAndNamesABadOne) {
   }
 }
 
-TEST(SettingsTable, TheDocsListEverySettingWithItsOptionDefaultAndRange) {
-  std::ifstream in(test::sourceFile("docs/planner.md"));
-  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_FALSE(docs.empty());
-  const RegraspSettings defaults;
-  for (const Setting<RegraspSettings>& setting : regraspSettingsTable()) {
+// The rows of `doc` that `table` asks for, missing or saying another default or range.
+template <class S>
+std::string missingRows(const std::string& doc, std::span<const Setting<S>> table) {
+  std::ifstream in(test::sourceFile(doc));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.empty()) return doc + " is empty";
+  std::string missing;
+  const S defaults{};
+  for (const Setting<S>& setting : table) {
     std::string option = std::string("--") + setting.name;
     std::replace(option.begin(), option.end(), '_', '-');
     const std::string row = "| `" + std::string(setting.name) + "` | `" + option + "` | " +
                             settingText(setting, defaults) + " | " + setting.range() + " |";
-    EXPECT_NE(docs.find(row), std::string::npos)
-        << "docs/planner.md, \"Settings and defaults\", lacks the row\n"
-        << row;
+    if (text.find(row) == std::string::npos) missing += "\n" + row;
   }
+  return missing;
+}
+
+TEST(SettingsTable, TheDocsListEverySettingWithItsOptionDefaultAndRange) {
+  EXPECT_EQ(missingRows("docs/planner.md", regraspSettingsTable()), "")
+      << "docs/planner.md, \"Settings and defaults\", lacks these rows";
+  EXPECT_EQ(missingRows("docs/simulation.md", physicsSettingsTable()), "")
+      << "docs/simulation.md, \"Settings\", lacks these rows";
+}
+
+TEST(SettingsTable, TheScenesPhysicsSectionSetsThePhysics) {
+  const test::TempDir dir;
+  const Scene scene = loadScene(dir.write("s.json", R"({"format": "pivot-scene/1",
+    "bounds": [0, 0, 5, 5], "object": {"size": [0.5, 0.5, 0.7], "mass": 12},
+    "start": [1, 1, 0], "goal": [4, 4, 0], "physics": {"dcm_gain": 1.0, "kp": 4000}})"));
+  const PhysicsSettings p = physicsFor(scene);
+  EXPECT_EQ(p.balance.dcm_gain, 1.0);
+  EXPECT_EQ(p.kp, 4000.0);
+  EXPECT_EQ(p.box_mass_kg, 12.0);
+  EXPECT_EQ(p.leg_kp, PhysicsSettings{}.leg_kp);
+  Scene bad = scene;
+  bad.extra["physics"]["kp"] = -1;
+  EXPECT_THROW(physicsFor(bad), InputError);
 }
 
 }  // namespace
