@@ -66,8 +66,8 @@ pivot_stage(robot USES collision LIBRARIES fcl urdfdom::urdfdom_model SOURCES
   robot/RobotModel.cpp robot/Kinematics.cpp robot/RobotProfile.cpp robot/SceneRobot.cpp
   robot/Standing.cpp
   robot/RobotBody.cpp)
-pivot_stage(motion USES plan robot LIBRARIES fcl SOURCES
-  motion/PivotingSequence.cpp motion/ZmpPreviewControl.cpp motion/FootstepPlanner.cpp
+pivot_stage(motion USES plan robot settings LIBRARIES fcl SOURCES
+  motion/MotionSettings.cpp motion/PivotingSequence.cpp motion/ZmpPreviewControl.cpp motion/FootstepPlanner.cpp
   motion/WholeBodyIk.cpp motion/MotionJson.cpp motion/MotionCheck.cpp motion/BoxHold.cpp
   motion/MotionGenerator.cpp)
 pivot_stage(export USES motion trace SOURCES

@@ -257,7 +257,7 @@ void bindMotion(py::module_& m) {
           const CollisionWorld world = checkedWorld(scene);
           if (const PlanReport r = validatePlan(scene, world, plan.plan); !r.valid())
             throw MotionError("cannot be executed: not valid: " + r.violation->describe());
-          MotionSettings settings;
+          MotionSettings settings = sceneMotionSettings(scene);
           settings.dt = dt;
           settings.checks.link_contacts_fail = !allowContacts;
           MotionResult result = generateMotion(scene, plan.plan, *out.model, world, settings);

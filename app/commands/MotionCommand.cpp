@@ -5,6 +5,7 @@
 #include "Command.h"
 #include "OptionChecks.h"
 #include "SceneLoading.h"
+#include "SettingOptions.h"
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
 #include "plan/PlanJson.h"
@@ -22,7 +23,7 @@ struct MotionArgs {
   std::string scene;
   std::string plan;
   std::string out;
-  double dt = 0.01;
+  GivenSettings settings;  ///< of motionSettingsTable()
   bool no_timings = false;
   bool allow_contacts = false;
 };
@@ -51,7 +52,13 @@ int runMotion(const MotionArgs& args) {
   }
 
   MotionSettings settings;
-  settings.dt = args.dt;
+  try {
+    settings = sceneMotionSettings(scene);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  }
+  applySettingOptions(motionSettingsTable(), args.settings, settings);
   settings.checks.link_contacts_fail = !args.allow_contacts;
   MotionResult result = generateMotion(scene, plan, *model, loaded->world, settings);
   if (!result.ok) {
@@ -98,7 +105,7 @@ void addMotionCommand(CLI::App& app, CommandRun& run) {
   sub->add_option("SCENE", args->scene, "pivot-scene/1 file")->required();
   sub->add_option("PLAN", args->plan, "pivot-plan/1 file, solved")->required();
   sub->add_option("--out", args->out, "pivot-motion/1 file to write")->required();
-  sub->add_option("--dt", args->dt, "frame period, s (default 0.01)")->check(numberIn(0.001, 0.1));
+  addSettingOptions(*sub, motionSettingsTable(), args->settings);
   sub->add_flag("--no-timings", args->no_timings,
                 "leave the generation time out of the file, so two runs give identical files");
   sub->add_flag("--allow-contacts", args->allow_contacts,

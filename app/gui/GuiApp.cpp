@@ -63,6 +63,7 @@ void adoptSceneSettings(GuiState& state, const Scene& scene) {
   s.optimize = state.settings.optimize;
   state.settings = s;
   state.physics = physicsFor(scene);
+  state.motionSettings = sceneMotionSettings(scene);
 }
 
 }  // namespace
@@ -113,6 +114,7 @@ bool GuiApp::open(const std::filesystem::path& file) {
     Scene scene = loadScene(file);
     // Its planner and physics sections are checked before anything changes.
     sceneRegraspSettings(scene);
+    sceneMotionSettings(scene);
     physicsFor(scene);
     state_.job.cancel();
     state_.job.join();
@@ -328,11 +330,12 @@ void GuiApp::startMotion() {
   // The worker gets copies and its own collision world: the editor may change the scene.
   state_.motionJob =
       std::async(std::launch::async, [scene = state_.scene, plan = *state_.plan, model = *robot_,
+                                      motionSettings = state_.motionSettings,
                                       percent = state_.motionPercent, stop = state_.motionStop]() {
         try {
           const CollisionWorld world(scene);
           // Shown with its touching links in red, not refused.
-          MotionSettings settings;
+          MotionSettings settings = motionSettings;
           settings.checks.link_contacts_fail = false;
           const auto progress = [&](double done) {
             *percent = static_cast<int>(100.0 * done);

@@ -79,6 +79,9 @@ struct GuiState {
   /// What "Simulate in MuJoCo" runs with: the scene's physics section when it was opened, as
   /// the panel's fields then change it (the box's mass and friction stay the scene's).
   PhysicsSettings physics;
+  /// What "Make whole-body motion" runs with: the scene's motion section when it was opened,
+  /// as the panel's fields then change it.
+  MotionSettings motionSettings;
   PlannerJob job;
   std::optional<Plan> plan;
   std::uint64_t planVersion = 0;     ///< bumped when a new plan arrives

@@ -680,6 +680,11 @@ void GuiApp::playbackPanel() {
       if (button("Cancel motion")) *state_.motionStop = true;
     } else if (robot_) {
       if (button("Make whole-body motion")) startMotion();
+      if (ImGui::TreeNode("motion settings")) {
+        // As `pivot motion --NAME` and the scene's motion section have them.
+        settingFields(motionSettingsTable(), state_.motionSettings);
+        ImGui::TreePop();
+      }
     } else {
       ImGui::TextDisabled("no robot model: %s", state_.scene.robot.model.c_str());
     }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <functional>
+#include <span>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -15,6 +16,7 @@
 #include "plan/Plan.h"
 #include "robot/RobotModel.h"
 #include "scene/Scene.h"
+#include "settings/SettingsTable.h"
 
 namespace pivot {
 
@@ -90,6 +92,15 @@ struct HandContacts {
 /// two neighbouring faces, the robot's contact height above the floor.
 HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings,
                           const RobotProfile& robot);
+
+/// The whole-body motion's settings a run may change, declared once (docs/planner.md,
+/// "Whole-body motion settings"): the scene's `motion` section, `pivot motion --NAME`, the
+/// GUI's motion settings. What is the robot's is in its profile, not here.
+std::span<const Setting<MotionSettings>> motionSettingsTable();
+
+/// The defaults with the table's settings the scene's `motion` section writes. Throws
+/// InputError "scene.json: motion.dt: must be in [0.001, 0.1] s, got 0".
+MotionSettings sceneMotionSettings(const Scene& scene);
 
 /// `settings` with the robot's figures the generator uses through them: the sole rectangle and
 /// step width of its gait, the holding CoM height of its cart-table model.

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "TestFiles.h"
+#include "motion/MotionGenerator.h"
 #include "regrasp/PlannerSettings.h"
 #include "scene/SceneJson.h"
 #include "simulate/PhysicsSettings.h"
@@ -94,6 +95,8 @@ std::string missingRows(const std::string& doc, std::span<const Setting<S>> tabl
 TEST(SettingsTable, TheDocsListEverySettingWithItsOptionDefaultAndRange) {
   EXPECT_EQ(missingRows("docs/planner.md", regraspSettingsTable()), "")
       << "docs/planner.md, \"Settings and defaults\", lacks these rows";
+  EXPECT_EQ(missingRows("docs/planner.md", motionSettingsTable()), "")
+      << "docs/planner.md, \"Whole-body motion settings\", lacks these rows";
   EXPECT_EQ(missingRows("docs/simulation.md", physicsSettingsTable()), "")
       << "docs/simulation.md, \"Settings\", lacks these rows";
 }
@@ -111,6 +114,17 @@ TEST(SettingsTable, TheScenesPhysicsSectionSetsThePhysics) {
   Scene bad = scene;
   bad.extra["physics"]["kp"] = -1;
   EXPECT_THROW(physicsFor(bad), InputError);
+}
+
+TEST(SettingsTable, TheScenesMotionSectionSetsTheMotion) {
+  Scene scene;
+  scene.extra["motion"] = {{"dt", 0.02}, {"swing_height", 0.05}};
+  const MotionSettings m = sceneMotionSettings(scene);
+  EXPECT_EQ(m.dt, 0.02);
+  EXPECT_EQ(m.footsteps.swing_height, 0.05);
+  EXPECT_EQ(m.pivot_time_s, MotionSettings{}.pivot_time_s);
+  scene.extra["motion"]["dt"] = 0;
+  EXPECT_THROW(sceneMotionSettings(scene), InputError);
 }
 
 }  // namespace
