@@ -61,7 +61,8 @@ pivot_stage(regrasp USES plan steering roadmap trace settings SOURCES
   regrasp/PassageGaps.cpp regrasp/VisibilityPrm.cpp regrasp/MultiplexedRoadmaps.cpp
   regrasp/PlanExtraction.cpp regrasp/Reachability.cpp regrasp/TransferConnect.cpp
   regrasp/WalkRound.cpp regrasp/RegraspPlanner.cpp)
-pivot_stage(optimize USES regrasp SOURCES optimize/PlanOptimizer.cpp optimize/PlanningRun.cpp)
+pivot_stage(optimize USES regrasp SOURCES optimize/PlanOptimizer.cpp)
+pivot_stage(pipeline USES optimize SOURCES pipeline/PlanningRun.cpp)
 pivot_stage(robot USES collision LIBRARIES fcl urdfdom::urdfdom_model SOURCES
   robot/RobotModel.cpp robot/Kinematics.cpp robot/RobotProfile.cpp robot/SceneRobot.cpp
   robot/Standing.cpp

@@ -8,7 +8,7 @@
 
 #include "Bindings.h"
 #include "PlanHandle.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
 #include "trace/TraceJson.h"

@@ -18,7 +18,7 @@
 #include "OptionChecks.h"
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanValidator.h"
 #include "scene/AtomicFile.h"
 #include "scene/JsonReader.h"

@@ -8,7 +8,7 @@
 #include "VideoRecording.h"
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanJson.h"
 #include "render/EglContext.h"
 #include "render/OrbitCamera.h"

@@ -8,7 +8,7 @@
 #include "Command.h"
 #include "PlannerOptions.h"
 #include "SceneLoading.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
 #include "scene/AtomicFile.h"

@@ -1,6 +1,6 @@
 #include "PlannerJob.h"
 
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 
 namespace pivot::app {
 

@@ -601,7 +601,6 @@ OptimizeReport optimizePlan(const Scene& scene, const CollisionWorld& world, Pla
     report.kept_original = true;
     report.length_after = report.length_before;
   }
-  if (trace) trace->phase(Phase::Done);
   return report;
 }
 

@@ -48,7 +48,7 @@ double planLength(const Plan& plan);
 /// box; then plans each transfer again between its ends (RRT-Connect of its grasp) and keeps
 /// the shorter. Every change is validated, and each kind of change is undone when the plan with
 /// it fails the plan validator; the result is checked again before it replaces the input.
-/// Appends an Optimize event per accepted change and the final Done phase to `trace`.
+/// Appends the Optimization phase and an Optimize event per accepted change to `trace`.
 OptimizeReport optimizePlan(const Scene& scene, const CollisionWorld& world, Plan& plan, Rng& rng,
                             Trace* trace, const OptimizeSettings& settings = {});
 

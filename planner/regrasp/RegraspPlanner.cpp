@@ -74,12 +74,8 @@ void RegraspPlanner::finish(PlanStatus status, const std::string& message) {
   plan_.status = status;
   plan_.message = message;
   plan_.planning_time_s = elapsed();
-  // A solved plan goes on to the optimizer, which closes the trace; anything else ends here.
-  if (status == PlanStatus::Solved) {
-    phaseTimes_.push_back({phaseName(phase_), elapsed() - phaseStart_});
-  } else {
-    enter(Phase::Done);
-  }
+  // The planning run (pipeline/PlanningRun) closes the trace, after the optimizer if solved.
+  phaseTimes_.push_back({phaseName(phase_), elapsed() - phaseStart_});
 }
 
 void RegraspPlanner::seedObjectNode(int id) {

@@ -11,7 +11,7 @@
 
 #include "collision/CollisionWorld.h"
 #include "motion/MotionGenerator.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanJson.h"
 #include "robot/RobotModel.h"
 #include "scene/SceneJson.h"

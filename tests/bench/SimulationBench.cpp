@@ -9,7 +9,7 @@
 
 #include "collision/CollisionWorld.h"
 #include "motion/MotionGenerator.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "robot/RobotModel.h"
 #include "scene/SceneJson.h"
 #include "simulate/PhysicsReplay.h"

@@ -15,13 +15,15 @@ compiles() {  # compiles STAGE HEADER: exit 0 when a file of STAGE may include H
   "$cxx" -std=c++20 -fsyntax-only -I"$roots/$1" -I"$eigen" "$tmp/probe.cpp" 2>"$tmp/err"
 }
 for pair in "collision scene/Scene.h" "motion plan/Plan.h" "motion robot/RobotModel.h" \
-            "optimize regrasp/RegraspPlanner.h" "simulate motion/Motion.h" "scene scene/Scene.h"; do
+            "optimize regrasp/RegraspPlanner.h" "simulate motion/Motion.h" "scene scene/Scene.h" \
+            "pipeline optimize/PlanOptimizer.h" "motion settings/SettingsTable.h"; do
   set -- $pair
   compiles "$1" "$2" || { echo "FAIL: $1 cannot include $2: $(head -3 "$tmp/err")"; failures=$((failures + 1)); }
 done
 for pair in "scene motion/Motion.h" "geometry scene/Scene.h" "collision plan/Plan.h" \
             "motion optimize/PlanOptimizer.h" "robot motion/Motion.h" "plan regrasp/RegraspPlanner.h" \
-            "trace collision/CollisionWorld.h"; do
+            "trace collision/CollisionWorld.h" "optimize pipeline/PlanningRun.h" \
+            "motion pipeline/PlanningRun.h" "scene settings/SettingsTable.h"; do
   set -- $pair
   if compiles "$1" "$2"; then
     echo "FAIL: $1 includes $2, a later stage, and it compiled"

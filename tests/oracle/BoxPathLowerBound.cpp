@@ -16,7 +16,7 @@
 
 #include "collision/Assembly.h"
 #include "collision/CollisionWorld.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanValidator.h"
 #include "scene/SceneJson.h"
 

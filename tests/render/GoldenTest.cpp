@@ -10,7 +10,7 @@
 
 #include "../unit/TestFiles.h"
 #include "RoadmapFixtures.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "render/EglContext.h"
 #include "render/ImageCompare.h"
 #include "render/OrbitCamera.h"

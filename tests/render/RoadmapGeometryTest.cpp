@@ -7,7 +7,7 @@
 
 #include "../unit/TestFiles.h"
 #include "RoadmapFixtures.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "render/EglContext.h"
 #include "render/RoadmapGeometry.h"
 #include "render/SceneRenderer.h"

@@ -19,7 +19,7 @@
 #include "motion/MotionCheck.h"
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/MotionTime.h"
 #include "plan/PlanJson.h"
 #include "robot/Kinematics.h"

@@ -11,7 +11,7 @@
 #include "collision/CollisionWorld.h"
 #include "geometry/PlanarPath.h"
 #include "motion/PivotingSequence.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "regrasp/PlanExtraction.h"
 #include "scene/SceneJson.h"
 

@@ -6,7 +6,7 @@
 #include "TestFiles.h"
 #include "collision/Assembly.h"
 #include "optimize/PlanOptimizer.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/MotionTime.h"
 #include "plan/PlanValidator.h"
 #include "regrasp/PlanExtraction.h"

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "TestFiles.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanValidator.h"
 #include "scene/SceneJson.h"
 #include "trace/TraceJson.h"

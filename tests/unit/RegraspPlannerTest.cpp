@@ -2,12 +2,14 @@
 // scene needs them, runs are reproducible, and the trace rebuilds the planner's roadmaps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <random>
 
 #include "TestFiles.h"
 #include "collision/MotionValidator.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanJson.h"
 #include "plan/PlanValidator.h"
 #include "regrasp/MultiplexedRoadmaps.h"
@@ -134,6 +136,27 @@ TEST(RegraspPlanner, VariantsRunAndDiffusionOnlySolvesTheOpenRoom) {
   EXPECT_EQ(diffusion.trace.find("\"kind\":\"guard\""), std::string::npos);
   const Outcome prm = plan("open_room", 1, PlannerMethod::PrmOnly);
   EXPECT_EQ(prm.plan.stats["diffusion_nodes"], 0);
+}
+
+TEST(RegraspPlanner, TheRunClosesTheTraceOnceWhateverTheOutcome) {
+  for (const char* name : {"open_room", "unreachable"}) {
+    for (const bool optimize : {true, false}) {
+      const Scene scene = loadScene(test::sourceFile(std::string("scenes/") + name + ".json"));
+      RegraspSettings settings;
+      settings.optimize = optimize;
+      RegraspPlanner planner(scene, settings);
+      const PlanningRun run = runPlanning(planner, scene, settings);
+      const auto& events = planner.trace().events();
+      const auto isDone = [](const TraceEvent& e) {
+        return e.type == TraceEvent::Type::Phase && e.phase == Phase::Done;
+      };
+      EXPECT_EQ(std::count_if(events.begin(), events.end(), isDone), 1) << name;
+      ASSERT_FALSE(events.empty());
+      EXPECT_TRUE(isDone(events.back())) << name;
+      EXPECT_EQ(run.plan.stats["trace_events"], events.size()) << name;
+      EXPECT_EQ(run.plan.status == PlanStatus::Solved, std::string(name) == "open_room");
+    }
+  }
 }
 
 TEST(RegraspPlanner, TraceRebuildsTheRoadmaps) {

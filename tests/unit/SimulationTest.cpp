@@ -12,7 +12,7 @@
 #include "collision/CollisionWorld.h"
 #include "motion/MotionGenerator.h"
 #include "motion/MotionJson.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanJson.h"
 #include "scene/JsonReader.h"
 #include "scene/SceneJson.h"

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "collision/CollisionWorld.h"
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 #include "plan/PlanValidator.h"
 #include "render/OffscreenView.h"
 #include "scene/SceneJson.h"

@@ -7,7 +7,8 @@
 
 namespace pivot {
 
-/// Plans, optimizes (if asked) and validates: the whole of `pivot plan` without the files. A plan
+/// Plans, optimizes (if asked), validates and closes the trace: the whole of `pivot plan`
+/// without the files, the one stage that runs the others in order. A plan
 /// that fails the independent validator is never reported as solved.
 struct PlanningRun {
   Plan plan;

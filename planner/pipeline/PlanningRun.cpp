@@ -1,4 +1,4 @@
-#include "optimize/PlanningRun.h"
+#include "pipeline/PlanningRun.h"
 
 #include <chrono>
 
@@ -12,7 +12,16 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
                         const RegraspPlanner::ProgressCallback& progress) {
   PlanningRun run;
   run.plan = planner.solve(cancel, progress);
-  if (run.plan.status != PlanStatus::Solved) return run;
+  // The one place the trace is closed, whatever the outcome.
+  const auto close = [&] {
+    planner.trace().phase(Phase::Done);
+    // The whole trace, the optimizer's events included: what the debugger steps through.
+    run.plan.stats["trace_events"] = planner.trace().size();
+  };
+  if (run.plan.status != PlanStatus::Solved) {
+    close();
+    return run;
+  }
   const auto start = std::chrono::steady_clock::now();
   if (settings.optimize) {
     // Its own generator, so optimizing never changes what the planner drew.
@@ -25,8 +34,6 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
     optimize.move_regrasps = settings.uses(Addition::MoveRegrasps);
     run.optimization =
         optimizePlan(scene, planner.world(), run.plan, rng, &planner.trace(), optimize);
-  } else {
-    planner.trace().phase(Phase::Done);
   }
   const PlanReport check = validatePlan(scene, planner.world(), run.plan);
   if (!check.valid()) {
@@ -48,8 +55,7 @@ PlanningRun runPlanning(RegraspPlanner& planner, const Scene& scene,
   const PlanLengths lengths = planLengths(run.plan);
   run.plan.stats["box_path_m"] = lengths.box_m;
   run.plan.stats["walk_m"] = lengths.walk_m;
-  // The whole trace, the optimizer's events included: what the debugger steps through.
-  run.plan.stats["trace_events"] = planner.trace().size();
+  close();
   return run;
 }
 
