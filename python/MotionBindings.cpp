@@ -42,18 +42,18 @@ Eigen::MatrixXd pose2Rows(const std::vector<Pose2>& poses) {
 std::shared_ptr<const RobotModel> motionRobot(const Motion& motion,
                                               const std::filesystem::path& file,
                                               const Scene* scene) {
-  auto urdf = findBeside(file, motion.robot);
-  if (!urdf && scene) urdf = resolveScenePath(*scene, motion.robot);
-  for (const std::filesystem::path& dir : projectDirs()) {
-    std::error_code ec;
-    if (!urdf && std::filesystem::is_regular_file(dir / motion.robot, ec))
-      urdf = dir / motion.robot;
-  }
-  if (!urdf)
-    throw InputError(file.string() + ": robot: file '" + motion.robot +
-                     "' not found (looked beside the motion, in the folders above it, beside the "
-                     "scene and in the project)");
-  return std::make_shared<const RobotModel>(RobotModel::load(*urdf));
+  return std::make_shared<const RobotModel>(loadMotionRobot(
+      motion, file.string(),
+      "beside the motion, in the folders above it, beside the scene and in the project",
+      [&](const std::string& name) {
+        auto path = findBeside(file, name);
+        if (!path && scene) path = resolveScenePath(*scene, name);
+        for (const std::filesystem::path& dir : projectDirs()) {
+          std::error_code ec;
+          if (!path && std::filesystem::is_regular_file(dir / name, ec)) path = dir / name;
+        }
+        return path;
+      }));
 }
 
 }  // namespace

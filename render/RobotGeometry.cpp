@@ -69,40 +69,6 @@ void RobotGeometry::build(const std::vector<Eigen::Isometry3d>& linkPoses, DrawL
 
 namespace pivot::render {
 
-Eigen::VectorXd standingConfiguration(const RobotModel& model) {
-  if (model.profile()) return standingPose(model);
-  return Eigen::VectorXd::Zero(model.dof())
-      .cwiseMax(model.lowerLimits())
-      .cwiseMin(model.upperLimits());
-}
-
-Eigen::VectorXd configurationByName(const RobotModel& model, const std::vector<std::string>& names,
-                                    const Eigen::VectorXd& values,
-                                    const Eigen::VectorXd& fallback) {
-  Eigen::VectorXd q = fallback;
-  const auto& ours = model.jointNames();
-  for (std::size_t i = 0; i < names.size() && static_cast<Eigen::Index>(i) < values.size(); ++i)
-    for (std::size_t k = 0; k < ours.size(); ++k)
-      if (ours[k] == names[i])
-        q[static_cast<Eigen::Index>(k)] = values[static_cast<Eigen::Index>(i)];
-  return q;
-}
-
-Eigen::Isometry3d standingBase(const RobotModel& model, const Eigen::VectorXd& q,
-                               const Pose2& floor) {
-  Eigen::Isometry3d place = Eigen::Isometry3d::Identity();
-  place.translate(Eigen::Vector3d(floor.x, floor.y, 0.0));
-  place.rotate(Eigen::AngleAxisd(floor.yaw, Eigen::Vector3d::UnitZ()));
-  const int left = model.linkIndex("left_sole"), right = model.linkIndex("right_sole");
-  if (left < 0 || right < 0) return place;
-  // Where the soles are with the root at the origin: move their midpoint to the floor pose.
-  const auto poses = forwardKinematics(model, Eigen::Isometry3d::Identity(), q);
-  const Eigen::Vector3d mid = (poses[static_cast<std::size_t>(left)].translation() +
-                               poses[static_cast<std::size_t>(right)].translation()) /
-                              2.0;
-  return place * Eigen::Translation3d(-mid);
-}
-
 void buildSimulatedBody(const RobotGeometry& robot, const Scene& scene, const Motion& motion,
                         const MotionFrame& frame, DrawList& out) {
   robot.build(motion, frame, out);

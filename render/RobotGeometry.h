@@ -8,6 +8,7 @@
 #include "geometry/Pose2.h"
 #include "motion/Motion.h"
 #include "robot/RobotModel.h"
+#include "robot/Standing.h"
 #include "scene/Scene.h"
 
 namespace pivot::render {
@@ -34,21 +35,6 @@ class RobotGeometry {
   const RobotModel* model_;
   std::vector<std::vector<TriangleMesh>> meshes_;  ///< [link][visual], empty for primitives
 };
-
-/// The standing configuration a viewer shows when it has no motion: HRP-2's half-sitting pose
-/// when the model has HRP-2's joints, otherwise every joint at 0 (clamped into its limits).
-Eigen::VectorXd standingConfiguration(const RobotModel& model);
-
-/// A configuration in the model's order from values listed under `names` (a motion file's
-/// joint_names); joints it does not list keep `fallback`'s values.
-Eigen::VectorXd configurationByName(const RobotModel& model, const std::vector<std::string>& names,
-                                    const Eigen::VectorXd& values, const Eigen::VectorXd& fallback);
-
-/// The root link's world pose that stands the robot at `floor` (x, y, yaw) with configuration
-/// q: its sole frames (`left_sole`, `right_sole`, when it has them) on the floor and centred on
-/// the floor pose; otherwise the root at the floor pose itself.
-Eigen::Isometry3d standingBase(const RobotModel& model, const Eigen::VectorXd& q,
-                               const Pose2& floor);
 
 /// A physics replay's robot at `frame` in one see-through colour (palette::kSimulated), the
 /// box's edges and the measured ZMP (the frame's `zmp`), to draw over the planned robot.

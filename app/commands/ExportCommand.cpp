@@ -29,20 +29,23 @@ struct ExportArgs {
 
 int exportMotion(const Json& doc, const ExportArgs& args) {
   const Motion motion = parseMotion(doc, args.file);
-  auto urdf = findBeside(args.file, motion.robot);
-  if (const std::filesystem::path inProject = findProjectFile(motion.robot);
-      !urdf && std::filesystem::is_regular_file(inProject))
-    urdf = inProject;
-  if (!urdf)
-    throw InputError(args.file + ": robot: file '" + motion.robot +
-                     "' not found (looked beside the motion, in the folders above it, in the "
-                     "working directory and in the project)");
-  const RobotModel model = RobotModel::load(*urdf);
+  std::filesystem::path urdf;
+  const RobotModel model = loadMotionRobot(
+      motion, args.file,
+      "beside the motion, in the folders above it, in the working directory and in the project",
+      [&](const std::string& name) -> std::optional<std::filesystem::path> {
+        auto path = findBeside(args.file, name);
+        if (const std::filesystem::path inProject = findProjectFile(name);
+            !path && std::filesystem::is_regular_file(inProject))
+          path = inProject;
+        if (path && name == motion.robot) urdf = *path;
+        return path;
+      });
   MotionContacts contacts;
   try {
     contacts = motionContacts(model, motion);
   } catch (const InputError& e) {
-    throw InputError(args.file + ": " + e.what() + " (robot " + urdf->string() + ")");
+    throw InputError(args.file + ": " + e.what() + " (robot " + urdf.string() + ")");
   }
   const std::filesystem::path dir(args.out);
   std::error_code ec;

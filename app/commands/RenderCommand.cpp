@@ -230,9 +230,12 @@ int runRender(const RenderArgs& args) {
   std::optional<RobotModel> model;
   if (motion && layers.has(render::Layer::Robot)) {
     try {
-      const auto urdf = resolveScenePath(scene, motion->robot);
-      if (!urdf) throw InputError(args.motion + ": robot: file '" + motion->robot + "' not found");
-      model = RobotModel::load(*urdf);
+      model =
+          loadMotionRobot(*motion, args.motion, "beside the scene",
+                          [&](const std::string& name) { return resolveScenePath(scene, name); });
+      if (layers.has(render::Layer::Contacts) && !model->profile())
+        std::cerr << "pivot render: warning: " << model->source()
+                  << ": the robot has no profile: links in contact are not drawn\n";
     } catch (const InputError& e) {
       std::cerr << "pivot render: " << e.what() << "\n";
       return kBadInput;

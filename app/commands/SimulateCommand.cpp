@@ -85,10 +85,11 @@ int runSimulate(const SimulateArgs& args) {
     if (!args.video.empty()) checkWritable(args.video);
     motion = loadMotion(args.motion);
     physics = physicsFor(scene);  // with the scene's physics section, checked
-    auto urdf = findBeside(args.motion, motion.robot);
-    if (!urdf) urdf = resolveScenePath(scene, motion.robot);
-    if (!urdf) throw InputError(args.motion + ": robot: file '" + motion.robot + "' not found");
-    model = RobotModel::load(*urdf);
+    model = loadMotionRobot(motion, args.motion, "beside the motion and beside the scene",
+                            [&](const std::string& name) {
+                              auto path = findBeside(args.motion, name);
+                              return path ? path : resolveScenePath(scene, name);
+                            });
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;

@@ -730,8 +730,8 @@ render::Status GuiApp::drawViewport() {
     const PlanState at = PlanPlayback(*state_.plan).at(state_.time);
     state_.orbit.target = {at.robot.x, at.robot.y, 0.6};
     if (robot_ && robotGeometry_ && state_.layers.has(render::Layer::Robot)) {
-      const Eigen::VectorXd q = render::standingConfiguration(*robot_);
-      robotGeometry_->build(render::standingBase(*robot_, q, at.robot), q, robotBody);
+      const Eigen::VectorXd q = standingConfiguration(*robot_);
+      robotGeometry_->build(standingBase(*robot_, q, at.robot), q, robotBody);
       f.robot = &robotBody;
     }
   }

@@ -81,6 +81,8 @@ struct MotionLinks {
 /// every dt.
 struct Motion {
   std::string robot = "assets/hrp2/hrp2.urdf";
+  /// The robot's profile as the scene named it (robot.profile); empty: the one beside the URDF.
+  std::string profile;
   double dt = 0.01;
   /// The box's mass the frames' ZMP accounts for (the hands' forces on it); 0: the ZMP is the
   /// cart-table one of the CoM alone.

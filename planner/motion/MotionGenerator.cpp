@@ -470,6 +470,7 @@ MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotMod
 
   Motion& motion = result.motion;
   motion.robot = scene.robot.model;
+  motion.profile = scene.robot.profile;
   const auto name = [&](int link) { return model.links()[static_cast<std::size_t>(link)].name; };
   motion.links = {name(profile.soles[0]), name(profile.soles[1]), name(profile.hands[0]),
                   name(profile.hands[1])};

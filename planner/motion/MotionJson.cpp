@@ -129,6 +129,10 @@ std::string motionToText(const Motion& m) {
   out += kMotionFormat;
   out += "\",\n  \"robot\": ";
   appendString(out, m.robot);
+  if (!m.profile.empty()) {
+    out += ",\n  \"profile\": ";
+    appendString(out, m.profile);
+  }
   out += ",\n  \"dt\": ";
   appendNumber(out, m.dt, 9);
   if (m.box_mass_kg > 0.0) {
@@ -222,6 +226,7 @@ Motion parseMotion(const Json& doc, const std::string& file) {
 
   Motion m;
   m.robot = root.at("robot").string();
+  if (auto profile = root.find("profile")) m.profile = profile->string();
   m.dt = root.at("dt").inRange(1e-6, 1.0);
   if (auto mass = root.find("box_mass_kg")) m.box_mass_kg = mass->inRange(0.0, 1000.0);
   const JsonReader links = root.at("links");
@@ -291,6 +296,21 @@ Motion parseMotion(const Json& doc, const std::string& file) {
         {"self_contact_frames", &m.summary.self_contact_frames}})
     if (auto v = s.find(key)) *field = readCount(*v);
   return m;
+}
+
+RobotModel loadMotionRobot(
+    const Motion& motion, const std::string& file, const std::string& where,
+    const std::function<std::optional<std::filesystem::path>(const std::string&)>& find) {
+  const auto found = [&](const char* field, const std::string& name) {
+    const auto path = find(name);
+    if (!path)
+      throw InputError(file + ": " + field + ": file '" + name + "' not found (looked " + where +
+                       ")");
+    return *path;
+  };
+  const std::filesystem::path urdf = found("robot", motion.robot);
+  if (motion.profile.empty()) return RobotModel::load(urdf);
+  return RobotModel::load(urdf, found("profile", motion.profile));
 }
 
 }  // namespace pivot

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "motion/Motion.h"
+#include "robot/RobotModel.h"
 #include "scene/JsonReader.h"
 
 namespace pivot {
@@ -22,5 +25,13 @@ void saveMotion(const Motion& motion, const std::filesystem::path& file);
 Motion loadMotion(const std::filesystem::path& file);
 /// Reads a parsed pivot-motion/1 document; errors name `file`.
 Motion parseMotion(const Json& doc, const std::string& file);
+
+/// The robot a motion was made for: its `robot` URDF, with its `profile` when it names one
+/// (else the profile beside the URDF). `find` looks a name up as the caller does (beside the
+/// motion file, the scene, the project). Throws InputError "motion.json: robot: file 'x' not
+/// found (looked `where`)", or the model's and the profile's own errors.
+RobotModel loadMotionRobot(
+    const Motion& motion, const std::string& file, const std::string& where,
+    const std::function<std::optional<std::filesystem::path>(const std::string&)>& find);
 
 }  // namespace pivot
