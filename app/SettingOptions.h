@@ -1,6 +1,5 @@
 #pragma once
 
-#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <optional>
@@ -16,20 +15,13 @@ namespace pivot::app {
 /// Command-line values of a settings table, by setting name; unset when not given.
 using GivenSettings = std::map<std::string, std::optional<double>>;
 
-/// `--name-with-dashes` for a setting named "name_with_dashes".
-inline std::string settingOption(const char* name) {
-  std::string option = std::string("--") + name;
-  std::replace(option.begin(), option.end(), '_', '-');
-  return option;
-}
-
 /// One option per setting of `table` (its doc, default and range in the help), refused out of
 /// range or, for a count, when not an integer.
 template <class S>
 void addSettingOptions(CLI::App& app, std::span<const Setting<S>> table, GivenSettings& given) {
   const S defaults{};
   for (const Setting<S>& setting : table) {
-    app.add_option(settingOption(setting.name), given[setting.name],
+    app.add_option(setting.option(), given[setting.name],
                    std::string(setting.doc) + " (default " + settingText(setting, defaults) +
                        ", in " + setting.range() + ")")
         ->check(CLI::Validator(

@@ -29,7 +29,6 @@ struct ExportArgs {
 
 int exportMotion(const Json& doc, const ExportArgs& args) {
   const Motion motion = parseMotion(doc, args.file);
-  std::filesystem::path urdf;
   const RobotModel model = loadMotionRobot(
       motion, args.file,
       "beside the motion, in the folders above it, in the working directory and in the project",
@@ -38,14 +37,13 @@ int exportMotion(const Json& doc, const ExportArgs& args) {
         if (const std::filesystem::path inProject = findProjectFile(name);
             !path && std::filesystem::is_regular_file(inProject))
           path = inProject;
-        if (path && name == motion.robot) urdf = *path;
         return path;
       });
   MotionContacts contacts;
   try {
     contacts = motionContacts(model, motion);
   } catch (const InputError& e) {
-    throw InputError(args.file + ": " + e.what() + " (robot " + urdf.string() + ")");
+    throw InputError(args.file + ": " + e.what() + " (robot " + model.source() + ")");
   }
   const std::filesystem::path dir(args.out);
   std::error_code ec;

@@ -54,16 +54,25 @@ void showInSaveAs(GuiState& state, const std::filesystem::path& file) {
   std::snprintf(state.saveAs.data(), state.saveAs.size(), "%s", file.c_str());
 }
 
-// The run settings a newly opened scene asks for (its planner section), with the method and
-// additions the user chose kept.
-void adoptSceneSettings(GuiState& state, const Scene& scene) {
-  RegraspSettings s = sceneRegraspSettings(scene);
-  s.method = state.settings.method;
-  s.without = state.settings.without;
-  s.optimize = state.settings.optimize;
-  state.settings = s;
-  state.physics = physicsFor(scene);
-  state.motionSettings = sceneMotionSettings(scene);
+// The run settings a scene asks for (its planner, motion and physics sections), read before
+// anything changes: a bad one throws.
+struct SceneRunSettings {
+  RegraspSettings planner;
+  MotionSettings motion;
+  PhysicsSettings physics;
+};
+SceneRunSettings sceneRunSettings(const Scene& scene) {
+  return {sceneRegraspSettings(scene), sceneMotionSettings(scene), physicsFor(scene)};
+}
+
+// Takes them, with the method and additions the user chose kept.
+void adoptSceneSettings(GuiState& state, SceneRunSettings run) {
+  run.planner.method = state.settings.method;
+  run.planner.without = state.settings.without;
+  run.planner.optimize = state.settings.optimize;
+  state.settings = run.planner;
+  state.physics = run.physics;
+  state.motionSettings = run.motion;
 }
 
 }  // namespace
@@ -76,7 +85,7 @@ GuiApp::GuiApp(render::RenderContext& context, const std::filesystem::path& scen
     state_.scene = emptyRoom();
   } else {
     state_.scene = loadScene(scene);
-    adoptSceneSettings(state_, state_.scene);
+    adoptSceneSettings(state_, sceneRunSettings(state_.scene));
     state_.path = scene;
     showInSaveAs(state_, scene);
     rememberFile(state_.recent, scene);
@@ -112,15 +121,12 @@ bool GuiApp::animating() const {
 bool GuiApp::open(const std::filesystem::path& file) {
   try {
     Scene scene = loadScene(file);
-    // Its planner and physics sections are checked before anything changes.
-    sceneRegraspSettings(scene);
-    sceneMotionSettings(scene);
-    physicsFor(scene);
+    const SceneRunSettings run = sceneRunSettings(scene);
     state_.job.cancel();
     state_.job.join();
     state_.job.take();
     state_.scene = std::move(scene);
-    adoptSceneSettings(state_, state_.scene);
+    adoptSceneSettings(state_, run);
     state_.path = file;
     showInSaveAs(state_, file);
     state_.history.clear();

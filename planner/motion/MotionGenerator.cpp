@@ -338,6 +338,16 @@ std::optional<HandPress> handPress(const Interval& in, const Eigen::Isometry3d& 
                                         (points[0] + points[1]) / 2.0, gravity)};
 }
 
+// `settings` with the robot's figures the generator uses through them: the sole rectangle and
+// step width of its gait, the holding CoM height of its cart-table model.
+MotionSettings withRobotFigures(MotionSettings settings, const RobotProfile& robot) {
+  settings.footsteps.sole_length = robot.sole_length;
+  settings.footsteps.sole_width = robot.sole_width;
+  settings.footsteps.step_width = robot.step_width;
+  settings.zmp.com_height = robot.holding_com_height;
+  return settings;
+}
+
 }  // namespace
 
 HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings& settings,
@@ -361,14 +371,6 @@ HandContacts handContacts(const PivotingSequence& sequence, const MotionSettings
   c.face = inEdge * Eigen::Vector3d(x0, 0.0, sequence.object_height / 2.0);
   c.face_normal = inEdge.linear() * Eigen::Vector3d(-1.0, 0.0, 0.0);
   return c;
-}
-
-MotionSettings withRobotFigures(MotionSettings settings, const RobotProfile& robot) {
-  settings.footsteps.sole_length = robot.sole_length;
-  settings.footsteps.sole_width = robot.sole_width;
-  settings.footsteps.step_width = robot.step_width;
-  settings.zmp.com_height = robot.holding_com_height;
-  return settings;
 }
 
 MotionResult generateMotion(const Scene& scene, const Plan& plan, const RobotModel& model,

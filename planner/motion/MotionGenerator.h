@@ -102,10 +102,6 @@ std::span<const Setting<MotionSettings>> motionSettingsTable();
 /// InputError "scene.json: motion.dt: must be in [0.001, 0.1] s, got 0".
 MotionSettings sceneMotionSettings(const Scene& scene);
 
-/// `settings` with the robot's figures the generator uses through them: the sole rectangle and
-/// step width of its gait, the holding CoM height of its cart-table model.
-MotionSettings withRobotFigures(MotionSettings settings, const RobotProfile& robot);
-
 /// Turns a solved plan into HRP-2's whole-body motion: each transfer's pivots with steps after
 /// the box as it advances, the box set down and released at each regrasp, the transit walked,
 /// the box grasped again; the CoM from ZMP preview control and every frame from the

@@ -70,9 +70,7 @@ std::span<const Setting<MotionSettings>> motionSettingsTable() {
 
 MotionSettings sceneMotionSettings(const Scene& scene) {
   MotionSettings s;
-  if (scene.extra.contains("motion"))
-    readSettings(motionSettingsTable(),
-                 JsonReader(scene.extra.at("motion"), scene.source.string(), "motion"), s);
+  readSceneSettings(motionSettingsTable(), scene, "motion", s);
   return s;
 }
 

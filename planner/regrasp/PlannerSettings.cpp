@@ -177,9 +177,7 @@ RegraspSettings sceneRegraspSettings(const Scene& scene) {
   RegraspSettings s;
   s.seed = scene.planner.seed;
   s.time_limit_s = scene.planner.time_limit_s;
-  if (scene.extra.contains("planner"))
-    readSettings(regraspSettingsTable(),
-                 JsonReader(scene.extra.at("planner"), scene.source.string(), "planner"), s);
+  readSceneSettings(regraspSettingsTable(), scene, "planner", s);
   return s;
 }
 

@@ -20,16 +20,8 @@ Eigen::VectorXd standingPose(const RobotModel& model) {
 }
 
 std::vector<Eigen::Isometry3d> standingLinkPoses(const RobotModel& model) {
-  const RobotProfile& profile = profileOf(model);
-  std::vector<Eigen::Isometry3d> poses =
-      forwardKinematics(model, Eigen::Isometry3d::Identity(), profile.standing);
-  const Eigen::Vector3d mid = (poses[static_cast<std::size_t>(profile.soles[0])].translation() +
-                               poses[static_cast<std::size_t>(profile.soles[1])].translation()) /
-                              2.0;
-  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
-  shift.translation() = -mid;
-  for (Eigen::Isometry3d& pose : poses) pose = shift * pose;
-  return poses;
+  const Eigen::VectorXd& q = profileOf(model).standing;
+  return forwardKinematics(model, standingBase(model, q, {0.0, 0.0, 0.0}), q);
 }
 
 Eigen::VectorXd standingConfiguration(const RobotModel& model) {

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <algorithm>
 #include <span>
 #include <string>
 #include <variant>
 
 #include "scene/JsonReader.h"
+#include "scene/Scene.h"
 
 namespace pivot {
 
@@ -39,10 +41,22 @@ struct Setting {
     }
     return true;
   }
+  /// Its command-line option: "--visibility-stop" for "visibility_stop".
+  std::string option() const {
+    std::string o = "--";
+    o += name;
+    std::replace(o.begin(), o.end(), '_', '-');
+    return o;
+  }
   /// "[1, 1e+09]", "[0, 10] m": what `set` accepts, for messages and help.
   std::string range() const {
-    std::string r = "[" + formatNumber(min) + ", " + formatNumber(max) + "]";
-    return *unit ? r + " " + unit : r;
+    std::string r = "[";  // appended, not added: GCC 12 warns falsely on "[" + std::string
+    r += formatNumber(min);
+    r += ", ";
+    r += formatNumber(max);
+    r += "]";
+    if (*unit) (r += " ") += unit;
+    return r;
   }
 };
 
@@ -66,6 +80,15 @@ void readSettings(std::span<const Setting<S>> table, const JsonReader& section, 
       value->fail(std::string("must be ") + (setting.isInteger() ? "an integer " : "") + "in " +
                   setting.range() + ", got " + describeJson(value->value()));
   }
+}
+
+/// Sets the settings the scene's section `key` ("planner", "motion", "physics") writes; the
+/// scene keeps the sections it does not read itself in `extra`.
+template <class S>
+void readSceneSettings(std::span<const Setting<S>> table, const Scene& scene, const char* key,
+                       S& s) {
+  if (scene.extra.contains(key))
+    readSettings(table, JsonReader(scene.extra.at(key), scene.source.string(), key), s);
 }
 
 }  // namespace pivot

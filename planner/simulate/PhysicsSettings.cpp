@@ -56,9 +56,7 @@ PhysicsSettings physicsFor(const Scene& scene) {
   PhysicsSettings s;
   s.box_mass_kg = scene.object_mass;
   s.box_friction = scene.object_friction;
-  if (scene.extra.contains("physics"))
-    readSettings(physicsSettingsTable(),
-                 JsonReader(scene.extra.at("physics"), scene.source.string(), "physics"), s);
+  readSceneSettings(physicsSettingsTable(), scene, "physics", s);
   return s;
 }
 

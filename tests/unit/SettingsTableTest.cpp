@@ -83,10 +83,9 @@ std::string missingRows(const std::string& doc, std::span<const Setting<S>> tabl
   std::string missing;
   const S defaults{};
   for (const Setting<S>& setting : table) {
-    std::string option = std::string("--") + setting.name;
-    std::replace(option.begin(), option.end(), '_', '-');
-    const std::string row = "| `" + std::string(setting.name) + "` | `" + option + "` | " +
-                            settingText(setting, defaults) + " | " + setting.range() + " |";
+    const std::string row = "| `" + std::string(setting.name) + "` | `" + setting.option() +
+                            "` | " + settingText(setting, defaults) + " | " + setting.range() +
+                            " |";
     if (text.find(row) == std::string::npos) missing += "\n" + row;
   }
   return missing;
